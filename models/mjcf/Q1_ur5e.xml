@@ -1,0 +1,259 @@
+<mujoco model="multipih_Q1_ur5e">
+  <compiler angle="radian"/>
+
+  <option ccd_tolerance="1e-09" integrator="implicitfast" cone="elliptic" ccd_iterations="50"/>
+
+  <statistic extent="0.8" center="0.45 0.1 0.1"/>
+
+  <visual>
+    <global offwidth="1280" offheight="960"/>
+  </visual>
+
+  <worldbody>
+    <geom name="table" size="0.6 0.6 0.005" pos="0.35 0 -0.005" type="box" contype="0" conaffinity="0" rgba="0.85 0.85 0.82 1"/>
+    <light name="key" castshadow="false" pos="0.4 -0.4 1.2" dir="0 0.287348 -0.957826"/>
+    <body name="hole_plate" pos="0.45 0.1 0.1">
+      <geom name="hole0_seg0" size="0.005 0.00228353 0.022" pos="0.012005 0 -0.022" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole0_seg1" size="0.005 0.00228353 0.022" pos="0.0115959 0.00310712 -0.022" quat="0.991445 0 0 0.130526" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole0_seg2" size="0.005 0.00228353 0.022" pos="0.0103966 0.0060025 -0.022" quat="0.965926 0 0 0.258819" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole0_seg3" size="0.005 0.00228353 0.022" pos="0.00848882 0.00848882 -0.022" quat="0.92388 0 0 0.382683" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole0_seg4" size="0.005 0.00228353 0.022" pos="0.0060025 0.0103966 -0.022" quat="0.866025 0 0 0.5" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole0_seg5" size="0.005 0.00228353 0.022" pos="0.00310712 0.0115959 -0.022" quat="0.793353 0 0 0.608761" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole0_seg6" size="0.005 0.00228353 0.022" pos="0 0.012005 -0.022" quat="0.707107 0 0 0.707107" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole0_seg7" size="0.005 0.00228353 0.022" pos="-0.00310712 0.0115959 -0.022" quat="0.608761 0 0 0.793353" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole0_seg8" size="0.005 0.00228353 0.022" pos="-0.0060025 0.0103966 -0.022" quat="0.5 0 0 0.866025" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole0_seg9" size="0.005 0.00228353 0.022" pos="-0.00848882 0.00848882 -0.022" quat="0.382683 0 0 0.92388" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole0_seg10" size="0.005 0.00228353 0.022" pos="-0.0103966 0.0060025 -0.022" quat="0.258819 0 0 0.965926" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole0_seg11" size="0.005 0.00228353 0.022" pos="-0.0115959 0.00310712 -0.022" quat="0.130526 0 0 0.991445" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole0_seg12" size="0.005 0.00228353 0.022" pos="-0.012005 0 -0.022" quat="0 0 0 1" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole0_seg13" size="0.005 0.00228353 0.022" pos="-0.0115959 -0.00310712 -0.022" quat="-0.130526 0 0 0.991445" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole0_seg14" size="0.005 0.00228353 0.022" pos="-0.0103966 -0.0060025 -0.022" quat="-0.258819 0 0 0.965926" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole0_seg15" size="0.005 0.00228353 0.022" pos="-0.00848882 -0.00848882 -0.022" quat="-0.382683 0 0 0.92388" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole0_seg16" size="0.005 0.00228353 0.022" pos="-0.0060025 -0.0103966 -0.022" quat="-0.5 0 0 0.866025" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole0_seg17" size="0.005 0.00228353 0.022" pos="-0.00310712 -0.0115959 -0.022" quat="-0.608761 0 0 0.793353" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole0_seg18" size="0.005 0.00228353 0.022" pos="0 -0.012005 -0.022" quat="-0.707107 0 0 0.707107" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole0_seg19" size="0.005 0.00228353 0.022" pos="0.00310712 -0.0115959 -0.022" quat="-0.793353 0 0 0.608761" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole0_seg20" size="0.005 0.00228353 0.022" pos="0.0060025 -0.0103966 -0.022" quat="-0.866025 0 0 0.5" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole0_seg21" size="0.005 0.00228353 0.022" pos="0.00848882 -0.00848882 -0.022" quat="-0.92388 0 0 0.382683" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole0_seg22" size="0.005 0.00228353 0.022" pos="0.0103966 -0.0060025 -0.022" quat="-0.965926 0 0 0.258819" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole0_seg23" size="0.005 0.00228353 0.022" pos="0.0115959 -0.00310712 -0.022" quat="-0.991445 0 0 0.130526" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole1_seg0" size="0.005 0.00228353 0.022" pos="0.039005 0.003 -0.022" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole1_seg1" size="0.005 0.00228353 0.022" pos="0.0385959 0.00610712 -0.022" quat="0.991445 0 0 0.130526" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole1_seg2" size="0.005 0.00228353 0.022" pos="0.0373966 0.0090025 -0.022" quat="0.965926 0 0 0.258819" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole1_seg3" size="0.005 0.00228353 0.022" pos="0.0354888 0.0114888 -0.022" quat="0.92388 0 0 0.382683" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole1_seg4" size="0.005 0.00228353 0.022" pos="0.0330025 0.0133966 -0.022" quat="0.866025 0 0 0.5" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole1_seg5" size="0.005 0.00228353 0.022" pos="0.0301071 0.0145959 -0.022" quat="0.793353 0 0 0.608761" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole1_seg6" size="0.005 0.00228353 0.022" pos="0.027 0.015005 -0.022" quat="0.707107 0 0 0.707107" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole1_seg7" size="0.005 0.00228353 0.022" pos="0.0238929 0.0145959 -0.022" quat="0.608761 0 0 0.793353" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole1_seg8" size="0.005 0.00228353 0.022" pos="0.0209975 0.0133966 -0.022" quat="0.5 0 0 0.866025" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole1_seg9" size="0.005 0.00228353 0.022" pos="0.0185112 0.0114888 -0.022" quat="0.382683 0 0 0.92388" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole1_seg10" size="0.005 0.00228353 0.022" pos="0.0166034 0.0090025 -0.022" quat="0.258819 0 0 0.965926" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole1_seg11" size="0.005 0.00228353 0.022" pos="0.0154041 0.00610712 -0.022" quat="0.130526 0 0 0.991445" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole1_seg12" size="0.005 0.00228353 0.022" pos="0.014995 0.003 -0.022" quat="0 0 0 1" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole1_seg13" size="0.005 0.00228353 0.022" pos="0.0154041 -0.000107123 -0.022" quat="-0.130526 0 0 0.991445" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole1_seg14" size="0.005 0.00228353 0.022" pos="0.0166034 -0.0030025 -0.022" quat="-0.258819 0 0 0.965926" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole1_seg15" size="0.005 0.00228353 0.022" pos="0.0185112 -0.00548882 -0.022" quat="-0.382683 0 0 0.92388" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole1_seg16" size="0.005 0.00228353 0.022" pos="0.0209975 -0.00739663 -0.022" quat="-0.5 0 0 0.866025" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole1_seg17" size="0.005 0.00228353 0.022" pos="0.0238929 -0.00859594 -0.022" quat="-0.608761 0 0 0.793353" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole1_seg18" size="0.005 0.00228353 0.022" pos="0.027 -0.009005 -0.022" quat="-0.707107 0 0 0.707107" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole1_seg19" size="0.005 0.00228353 0.022" pos="0.0301071 -0.00859594 -0.022" quat="-0.793353 0 0 0.608761" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole1_seg20" size="0.005 0.00228353 0.022" pos="0.0330025 -0.00739663 -0.022" quat="-0.866025 0 0 0.5" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole1_seg21" size="0.005 0.00228353 0.022" pos="0.0354888 -0.00548882 -0.022" quat="-0.92388 0 0 0.382683" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole1_seg22" size="0.005 0.00228353 0.022" pos="0.0373966 -0.0030025 -0.022" quat="-0.965926 0 0 0.258819" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole1_seg23" size="0.005 0.00228353 0.022" pos="0.0385959 -0.000107123 -0.022" quat="-0.991445 0 0 0.130526" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole2_seg0" size="0.005 0.00228353 0.022" pos="0.022005 0.026 -0.022" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole2_seg1" size="0.005 0.00228353 0.022" pos="0.0215959 0.0291071 -0.022" quat="0.991445 0 0 0.130526" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole2_seg2" size="0.005 0.00228353 0.022" pos="0.0203966 0.0320025 -0.022" quat="0.965926 0 0 0.258819" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole2_seg3" size="0.005 0.00228353 0.022" pos="0.0184888 0.0344888 -0.022" quat="0.92388 0 0 0.382683" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole2_seg4" size="0.005 0.00228353 0.022" pos="0.0160025 0.0363966 -0.022" quat="0.866025 0 0 0.5" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole2_seg5" size="0.005 0.00228353 0.022" pos="0.0131071 0.0375959 -0.022" quat="0.793353 0 0 0.608761" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole2_seg6" size="0.005 0.00228353 0.022" pos="0.01 0.038005 -0.022" quat="0.707107 0 0 0.707107" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole2_seg7" size="0.005 0.00228353 0.022" pos="0.00689288 0.0375959 -0.022" quat="0.608761 0 0 0.793353" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole2_seg8" size="0.005 0.00228353 0.022" pos="0.0039975 0.0363966 -0.022" quat="0.5 0 0 0.866025" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole2_seg9" size="0.005 0.00228353 0.022" pos="0.00151118 0.0344888 -0.022" quat="0.382683 0 0 0.92388" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole2_seg10" size="0.005 0.00228353 0.022" pos="-0.000396635 0.0320025 -0.022" quat="0.258819 0 0 0.965926" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole2_seg11" size="0.005 0.00228353 0.022" pos="-0.00159594 0.0291071 -0.022" quat="0.130526 0 0 0.991445" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole2_seg12" size="0.005 0.00228353 0.022" pos="-0.002005 0.026 -0.022" quat="0 0 0 1" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole2_seg13" size="0.005 0.00228353 0.022" pos="-0.00159594 0.0228929 -0.022" quat="-0.130526 0 0 0.991445" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole2_seg14" size="0.005 0.00228353 0.022" pos="-0.000396635 0.0199975 -0.022" quat="-0.258819 0 0 0.965926" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole2_seg15" size="0.005 0.00228353 0.022" pos="0.00151118 0.0175112 -0.022" quat="-0.382683 0 0 0.92388" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole2_seg16" size="0.005 0.00228353 0.022" pos="0.0039975 0.0156034 -0.022" quat="-0.5 0 0 0.866025" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole2_seg17" size="0.005 0.00228353 0.022" pos="0.00689288 0.0144041 -0.022" quat="-0.608761 0 0 0.793353" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole2_seg18" size="0.005 0.00228353 0.022" pos="0.01 0.013995 -0.022" quat="-0.707107 0 0 0.707107" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole2_seg19" size="0.005 0.00228353 0.022" pos="0.0131071 0.0144041 -0.022" quat="-0.793353 0 0 0.608761" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole2_seg20" size="0.005 0.00228353 0.022" pos="0.0160025 0.0156034 -0.022" quat="-0.866025 0 0 0.5" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole2_seg21" size="0.005 0.00228353 0.022" pos="0.0184888 0.0175112 -0.022" quat="-0.92388 0 0 0.382683" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole2_seg22" size="0.005 0.00228353 0.022" pos="0.0203966 0.0199975 -0.022" quat="-0.965926 0 0 0.258819" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole2_seg23" size="0.005 0.00228353 0.022" pos="0.0215959 0.0228929 -0.022" quat="-0.991445 0 0 0.130526" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole3_seg0" size="0.005 0.00228353 0.022" pos="-0.003995 0.025 -0.022" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole3_seg1" size="0.005 0.00228353 0.022" pos="-0.00440406 0.0281071 -0.022" quat="0.991445 0 0 0.130526" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole3_seg2" size="0.005 0.00228353 0.022" pos="-0.00560337 0.0310025 -0.022" quat="0.965926 0 0 0.258819" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole3_seg3" size="0.005 0.00228353 0.022" pos="-0.00751118 0.0334888 -0.022" quat="0.92388 0 0 0.382683" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole3_seg4" size="0.005 0.00228353 0.022" pos="-0.0099975 0.0353966 -0.022" quat="0.866025 0 0 0.5" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole3_seg5" size="0.005 0.00228353 0.022" pos="-0.0128929 0.0365959 -0.022" quat="0.793353 0 0 0.608761" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole3_seg6" size="0.005 0.00228353 0.022" pos="-0.016 0.037005 -0.022" quat="0.707107 0 0 0.707107" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole3_seg7" size="0.005 0.00228353 0.022" pos="-0.0191071 0.0365959 -0.022" quat="0.608761 0 0 0.793353" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole3_seg8" size="0.005 0.00228353 0.022" pos="-0.0220025 0.0353966 -0.022" quat="0.5 0 0 0.866025" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole3_seg9" size="0.005 0.00228353 0.022" pos="-0.0244888 0.0334888 -0.022" quat="0.382683 0 0 0.92388" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole3_seg10" size="0.005 0.00228353 0.022" pos="-0.0263966 0.0310025 -0.022" quat="0.258819 0 0 0.965926" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole3_seg11" size="0.005 0.00228353 0.022" pos="-0.0275959 0.0281071 -0.022" quat="0.130526 0 0 0.991445" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole3_seg12" size="0.005 0.00228353 0.022" pos="-0.028005 0.025 -0.022" quat="0 0 0 1" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole3_seg13" size="0.005 0.00228353 0.022" pos="-0.0275959 0.0218929 -0.022" quat="-0.130526 0 0 0.991445" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole3_seg14" size="0.005 0.00228353 0.022" pos="-0.0263966 0.0189975 -0.022" quat="-0.258819 0 0 0.965926" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole3_seg15" size="0.005 0.00228353 0.022" pos="-0.0244888 0.0165112 -0.022" quat="-0.382683 0 0 0.92388" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole3_seg16" size="0.005 0.00228353 0.022" pos="-0.0220025 0.0146034 -0.022" quat="-0.5 0 0 0.866025" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole3_seg17" size="0.005 0.00228353 0.022" pos="-0.0191071 0.0134041 -0.022" quat="-0.608761 0 0 0.793353" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole3_seg18" size="0.005 0.00228353 0.022" pos="-0.016 0.012995 -0.022" quat="-0.707107 0 0 0.707107" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole3_seg19" size="0.005 0.00228353 0.022" pos="-0.0128929 0.0134041 -0.022" quat="-0.793353 0 0 0.608761" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole3_seg20" size="0.005 0.00228353 0.022" pos="-0.0099975 0.0146034 -0.022" quat="-0.866025 0 0 0.5" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole3_seg21" size="0.005 0.00228353 0.022" pos="-0.00751118 0.0165112 -0.022" quat="-0.92388 0 0 0.382683" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole3_seg22" size="0.005 0.00228353 0.022" pos="-0.00560337 0.0189975 -0.022" quat="-0.965926 0 0 0.258819" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole3_seg23" size="0.005 0.00228353 0.022" pos="-0.00440406 0.0218929 -0.022" quat="-0.991445 0 0 0.130526" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole4_seg0" size="0.005 0.00228353 0.022" pos="-0.015995 -0.004 -0.022" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole4_seg1" size="0.005 0.00228353 0.022" pos="-0.0164041 -0.000892877 -0.022" quat="0.991445 0 0 0.130526" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole4_seg2" size="0.005 0.00228353 0.022" pos="-0.0176034 0.0020025 -0.022" quat="0.965926 0 0 0.258819" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole4_seg3" size="0.005 0.00228353 0.022" pos="-0.0195112 0.00448882 -0.022" quat="0.92388 0 0 0.382683" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole4_seg4" size="0.005 0.00228353 0.022" pos="-0.0219975 0.00639663 -0.022" quat="0.866025 0 0 0.5" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole4_seg5" size="0.005 0.00228353 0.022" pos="-0.0248929 0.00759594 -0.022" quat="0.793353 0 0 0.608761" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole4_seg6" size="0.005 0.00228353 0.022" pos="-0.028 0.008005 -0.022" quat="0.707107 0 0 0.707107" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole4_seg7" size="0.005 0.00228353 0.022" pos="-0.0311071 0.00759594 -0.022" quat="0.608761 0 0 0.793353" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole4_seg8" size="0.005 0.00228353 0.022" pos="-0.0340025 0.00639663 -0.022" quat="0.5 0 0 0.866025" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole4_seg9" size="0.005 0.00228353 0.022" pos="-0.0364888 0.00448882 -0.022" quat="0.382683 0 0 0.92388" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole4_seg10" size="0.005 0.00228353 0.022" pos="-0.0383966 0.0020025 -0.022" quat="0.258819 0 0 0.965926" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole4_seg11" size="0.005 0.00228353 0.022" pos="-0.0395959 -0.000892877 -0.022" quat="0.130526 0 0 0.991445" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole4_seg12" size="0.005 0.00228353 0.022" pos="-0.040005 -0.004 -0.022" quat="0 0 0 1" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole4_seg13" size="0.005 0.00228353 0.022" pos="-0.0395959 -0.00710712 -0.022" quat="-0.130526 0 0 0.991445" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole4_seg14" size="0.005 0.00228353 0.022" pos="-0.0383966 -0.0100025 -0.022" quat="-0.258819 0 0 0.965926" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole4_seg15" size="0.005 0.00228353 0.022" pos="-0.0364888 -0.0124888 -0.022" quat="-0.382683 0 0 0.92388" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole4_seg16" size="0.005 0.00228353 0.022" pos="-0.0340025 -0.0143966 -0.022" quat="-0.5 0 0 0.866025" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole4_seg17" size="0.005 0.00228353 0.022" pos="-0.0311071 -0.0155959 -0.022" quat="-0.608761 0 0 0.793353" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole4_seg18" size="0.005 0.00228353 0.022" pos="-0.028 -0.016005 -0.022" quat="-0.707107 0 0 0.707107" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole4_seg19" size="0.005 0.00228353 0.022" pos="-0.0248929 -0.0155959 -0.022" quat="-0.793353 0 0 0.608761" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole4_seg20" size="0.005 0.00228353 0.022" pos="-0.0219975 -0.0143966 -0.022" quat="-0.866025 0 0 0.5" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole4_seg21" size="0.005 0.00228353 0.022" pos="-0.0195112 -0.0124888 -0.022" quat="-0.92388 0 0 0.382683" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole4_seg22" size="0.005 0.00228353 0.022" pos="-0.0176034 -0.0100025 -0.022" quat="-0.965926 0 0 0.258819" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole4_seg23" size="0.005 0.00228353 0.022" pos="-0.0164041 -0.00710712 -0.022" quat="-0.991445 0 0 0.130526" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole5_seg0" size="0.005 0.00228353 0.022" pos="0.001005 -0.027 -0.022" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole5_seg1" size="0.005 0.00228353 0.022" pos="0.00059594 -0.0238929 -0.022" quat="0.991445 0 0 0.130526" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole5_seg2" size="0.005 0.00228353 0.022" pos="-0.000603365 -0.0209975 -0.022" quat="0.965926 0 0 0.258819" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole5_seg3" size="0.005 0.00228353 0.022" pos="-0.00251118 -0.0185112 -0.022" quat="0.92388 0 0 0.382683" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole5_seg4" size="0.005 0.00228353 0.022" pos="-0.0049975 -0.0166034 -0.022" quat="0.866025 0 0 0.5" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole5_seg5" size="0.005 0.00228353 0.022" pos="-0.00789288 -0.0154041 -0.022" quat="0.793353 0 0 0.608761" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole5_seg6" size="0.005 0.00228353 0.022" pos="-0.011 -0.014995 -0.022" quat="0.707107 0 0 0.707107" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole5_seg7" size="0.005 0.00228353 0.022" pos="-0.0141071 -0.0154041 -0.022" quat="0.608761 0 0 0.793353" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole5_seg8" size="0.005 0.00228353 0.022" pos="-0.0170025 -0.0166034 -0.022" quat="0.5 0 0 0.866025" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole5_seg9" size="0.005 0.00228353 0.022" pos="-0.0194888 -0.0185112 -0.022" quat="0.382683 0 0 0.92388" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole5_seg10" size="0.005 0.00228353 0.022" pos="-0.0213966 -0.0209975 -0.022" quat="0.258819 0 0 0.965926" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole5_seg11" size="0.005 0.00228353 0.022" pos="-0.0225959 -0.0238929 -0.022" quat="0.130526 0 0 0.991445" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole5_seg12" size="0.005 0.00228353 0.022" pos="-0.023005 -0.027 -0.022" quat="0 0 0 1" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole5_seg13" size="0.005 0.00228353 0.022" pos="-0.0225959 -0.0301071 -0.022" quat="-0.130526 0 0 0.991445" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole5_seg14" size="0.005 0.00228353 0.022" pos="-0.0213966 -0.0330025 -0.022" quat="-0.258819 0 0 0.965926" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole5_seg15" size="0.005 0.00228353 0.022" pos="-0.0194888 -0.0354888 -0.022" quat="-0.382683 0 0 0.92388" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole5_seg16" size="0.005 0.00228353 0.022" pos="-0.0170025 -0.0373966 -0.022" quat="-0.5 0 0 0.866025" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole5_seg17" size="0.005 0.00228353 0.022" pos="-0.0141071 -0.0385959 -0.022" quat="-0.608761 0 0 0.793353" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole5_seg18" size="0.005 0.00228353 0.022" pos="-0.011 -0.039005 -0.022" quat="-0.707107 0 0 0.707107" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole5_seg19" size="0.005 0.00228353 0.022" pos="-0.00789288 -0.0385959 -0.022" quat="-0.793353 0 0 0.608761" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole5_seg20" size="0.005 0.00228353 0.022" pos="-0.0049975 -0.0373966 -0.022" quat="-0.866025 0 0 0.5" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole5_seg21" size="0.005 0.00228353 0.022" pos="-0.00251118 -0.0354888 -0.022" quat="-0.92388 0 0 0.382683" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole5_seg22" size="0.005 0.00228353 0.022" pos="-0.000603365 -0.0330025 -0.022" quat="-0.965926 0 0 0.258819" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole5_seg23" size="0.005 0.00228353 0.022" pos="0.00059594 -0.0301071 -0.022" quat="-0.991445 0 0 0.130526" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole6_seg0" size="0.005 0.00228353 0.022" pos="0.030005 -0.022 -0.022" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole6_seg1" size="0.005 0.00228353 0.022" pos="0.0295959 -0.0188929 -0.022" quat="0.991445 0 0 0.130526" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole6_seg2" size="0.005 0.00228353 0.022" pos="0.0283966 -0.0159975 -0.022" quat="0.965926 0 0 0.258819" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole6_seg3" size="0.005 0.00228353 0.022" pos="0.0264888 -0.0135112 -0.022" quat="0.92388 0 0 0.382683" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole6_seg4" size="0.005 0.00228353 0.022" pos="0.0240025 -0.0116034 -0.022" quat="0.866025 0 0 0.5" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole6_seg5" size="0.005 0.00228353 0.022" pos="0.0211071 -0.0104041 -0.022" quat="0.793353 0 0 0.608761" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole6_seg6" size="0.005 0.00228353 0.022" pos="0.018 -0.009995 -0.022" quat="0.707107 0 0 0.707107" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole6_seg7" size="0.005 0.00228353 0.022" pos="0.0148929 -0.0104041 -0.022" quat="0.608761 0 0 0.793353" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole6_seg8" size="0.005 0.00228353 0.022" pos="0.0119975 -0.0116034 -0.022" quat="0.5 0 0 0.866025" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole6_seg9" size="0.005 0.00228353 0.022" pos="0.00951118 -0.0135112 -0.022" quat="0.382683 0 0 0.92388" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole6_seg10" size="0.005 0.00228353 0.022" pos="0.00760337 -0.0159975 -0.022" quat="0.258819 0 0 0.965926" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole6_seg11" size="0.005 0.00228353 0.022" pos="0.00640406 -0.0188929 -0.022" quat="0.130526 0 0 0.991445" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole6_seg12" size="0.005 0.00228353 0.022" pos="0.005995 -0.022 -0.022" quat="0 0 0 1" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole6_seg13" size="0.005 0.00228353 0.022" pos="0.00640406 -0.0251071 -0.022" quat="-0.130526 0 0 0.991445" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole6_seg14" size="0.005 0.00228353 0.022" pos="0.00760337 -0.0280025 -0.022" quat="-0.258819 0 0 0.965926" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole6_seg15" size="0.005 0.00228353 0.022" pos="0.00951118 -0.0304888 -0.022" quat="-0.382683 0 0 0.92388" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole6_seg16" size="0.005 0.00228353 0.022" pos="0.0119975 -0.0323966 -0.022" quat="-0.5 0 0 0.866025" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole6_seg17" size="0.005 0.00228353 0.022" pos="0.0148929 -0.0335959 -0.022" quat="-0.608761 0 0 0.793353" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole6_seg18" size="0.005 0.00228353 0.022" pos="0.018 -0.034005 -0.022" quat="-0.707107 0 0 0.707107" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole6_seg19" size="0.005 0.00228353 0.022" pos="0.0211071 -0.0335959 -0.022" quat="-0.793353 0 0 0.608761" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole6_seg20" size="0.005 0.00228353 0.022" pos="0.0240025 -0.0323966 -0.022" quat="-0.866025 0 0 0.5" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole6_seg21" size="0.005 0.00228353 0.022" pos="0.0264888 -0.0304888 -0.022" quat="-0.92388 0 0 0.382683" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole6_seg22" size="0.005 0.00228353 0.022" pos="0.0283966 -0.0280025 -0.022" quat="-0.965926 0 0 0.258819" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole6_seg23" size="0.005 0.00228353 0.022" pos="0.0295959 -0.0251071 -0.022" quat="-0.991445 0 0 0.130526" type="box" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.62 0.64 0.68 1"/>
+      <geom name="hole_bottom" size="0.055 0.005" pos="0 0 -0.049" type="cylinder" contype="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.5 0.52 0.56 1"/>
+      <geom name="hole_top_surface" size="0.055 0.0005" pos="0 0 -0.0005" type="cylinder" contype="0" conaffinity="2" group="3" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.6 0.6 0.6 0"/>
+      <site name="hole_true" size="0.002" pos="-0.0195 -0.0155 0" quat="0.312909 0 0 -0.949783" group="4"/>
+    </body>
+    <body name="ur5e_base">
+      <inertial pos="0 0 0.045" mass="4" diaginertia="0.008325 0.008325 0.01125"/>
+      <geom name="ur5e_base_visual" size="0.075 0.045" pos="0 0 0.045" quat="0 1 0 0" type="cylinder" contype="0" conaffinity="0" group="2" rgba="0.15 0.35 0.6 1"/>
+      <body name="ur5e_shoulder_pan_link" gravcomp="1">
+        <inertial pos="0 -0.00193 0.13689" mass="3.761" diaginertia="0.0114084 0.0114084 0.0067698"/>
+        <joint name="ur5e_shoulder_pan" range="-6.28319 6.28319" armature="2" damping="5" limited="true"/>
+        <geom name="ur5e_shoulder_pan_visual0" size="0.06 0.08125" pos="0 0 0.08125" quat="0 1 0 0" type="cylinder" contype="0" conaffinity="0" group="2" rgba="0.62 0.66 0.7 1"/>
+        <geom name="ur5e_shoulder_pan_visual1" size="0.06 0.105" pos="0 -0.075 0.1625" quat="0.707107 -0.707107 0 0" type="cylinder" contype="0" conaffinity="0" group="2" rgba="0.15 0.35 0.6 1"/>
+        <body name="ur5e_shoulder_lift_link" pos="0 0 0.1625" quat="0.707107 0.707107 0 0" gravcomp="1">
+          <inertial pos="-0.2125 0 0.11336" mass="8.058" diaginertia="0.0117486 0.127164 0.127164"/>
+          <joint name="ur5e_shoulder_lift" range="-6.28319 6.28319" armature="2" damping="5" limited="true"/>
+          <geom name="ur5e_shoulder_lift_visual0" size="0.05 0.2125" pos="-0.2125 0 0.12" quat="0.707107 0 0.707107 0" type="capsule" contype="0" conaffinity="0" group="2" rgba="0.62 0.66 0.7 1"/>
+          <geom name="ur5e_shoulder_lift_visual1" size="0.05 0.09" pos="-0.425 0 0.08" quat="0 1 0 0" type="cylinder" contype="0" conaffinity="0" group="2" rgba="0.15 0.35 0.6 1"/>
+          <body name="ur5e_elbow_link" pos="-0.425 0 0" gravcomp="1">
+            <inertial pos="-0.2422 0 0.0265" mass="2.846" diaginertia="0.0022768 0.0376196 0.0376196"/>
+            <joint name="ur5e_elbow" range="-3.14159 3.14159" armature="1" damping="3" limited="true"/>
+            <geom name="ur5e_elbow_visual0" size="0.04 0.1961" pos="-0.1961 0 0.02" quat="0.707107 0 0.707107 0" type="capsule" contype="0" conaffinity="0" group="2" rgba="0.62 0.66 0.7 1"/>
+            <body name="ur5e_wrist_1_link" pos="-0.3922 0 0" gravcomp="1">
+              <inertial pos="0 -0.01634 0.1315" mass="1.37" diaginertia="0.00233756 0.00233756 0.00138713"/>
+              <joint name="ur5e_wrist_1" range="-6.28319 6.28319" armature="0.1" damping="1" limited="true"/>
+              <geom name="ur5e_wrist_1_visual0" size="0.045 0.08915" pos="0 0 0.08915" quat="0 1 0 0" type="cylinder" contype="0" conaffinity="0" group="2" rgba="0.15 0.35 0.6 1"/>
+              <body name="ur5e_wrist_2_link" pos="0 0 0.1333" quat="0.707107 0.707107 0 0" gravcomp="1">
+                <inertial pos="0 0.01634 0.0979" mass="1.3" diaginertia="0.00221813 0.00221813 0.00131625"/>
+                <joint name="ur5e_wrist_2" range="-6.28319 6.28319" armature="0.1" damping="1" limited="true"/>
+                <geom name="ur5e_wrist_2_visual0" size="0.045 0.04985" pos="0 0 0.09485" quat="0 1 0 0" type="cylinder" contype="0" conaffinity="0" group="2" rgba="0.15 0.35 0.6 1"/>
+                <body name="ur5e_wrist_3_link" pos="0 0 0.0997" quat="0.707107 -0.707107 0 0" gravcomp="1">
+                  <inertial pos="0 0 0.098441" mass="0.365" diaginertia="0.000222042 0.000222042 0.000292"/>
+                  <joint name="ur5e_wrist_3" range="-6.28319 6.28319" armature="0.1" damping="1" limited="true"/>
+                  <geom name="ur5e_wrist_3_visual0" size="0.04 0.0273" pos="0 0 0.0723" quat="0 1 0 0" type="cylinder" contype="0" conaffinity="0" group="2" rgba="0.15 0.35 0.6 1"/>
+                  <body name="ur5e_flange" pos="0 0 0.0996">
+                    <geom name="ft_housing" size="0.0375 0.0175" pos="0 0 0.0175" type="cylinder" contype="0" conaffinity="0" rgba="0.15 0.15 0.17 1" mass="0.255"/>
+                    <site name="ur5e_flange" group="2"/>
+                    <body name="tool" pos="0 0 0.035">
+                      <geom name="gripper" size="0.02 0.03 0.015" pos="0 0 0.015" type="box" contype="0" conaffinity="0" rgba="0.25 0.3 0.35 1" mass="0.3"/>
+                      <site name="ft" size="0.003" group="4"/>
+                      <site name="peg_nominal" size="0.002" pos="-0.0195 0.0155 0.04" quat="0 0.312909 0.949783 0" group="4"/>
+                      <body name="peg_plate" pos="0 0 0.04" quat="0 1 0 0">
+                        <geom name="peg_disc" size="0.045 0.005" pos="0 0 0.005" type="cylinder" contype="2" conaffinity="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.2 0.45 0.8 1" density="2700"/>
+                        <geom name="peg0" size="0.006975 0.02" pos="0 0 -0.02" type="cylinder" conaffinity="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.95 0.8 0.2 1" density="2700"/>
+                        <geom name="peg1" size="0.006975 0.02" pos="0.027 0.003 -0.02" type="cylinder" conaffinity="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.95 0.8 0.2 1" density="2700"/>
+                        <geom name="peg2" size="0.006975 0.02" pos="0.01 0.026 -0.02" type="cylinder" conaffinity="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.95 0.8 0.2 1" density="2700"/>
+                        <geom name="peg3" size="0.006975 0.02" pos="-0.016 0.025 -0.02" type="cylinder" conaffinity="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.95 0.8 0.2 1" density="2700"/>
+                        <geom name="peg4" size="0.006975 0.02" pos="-0.028 -0.004 -0.02" type="cylinder" conaffinity="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.95 0.55 0.1 1" density="2700"/>
+                        <geom name="peg5" size="0.006975 0.02" pos="-0.011 -0.027 -0.02" type="cylinder" conaffinity="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.95 0.55 0.1 1" density="2700"/>
+                        <geom name="peg6" size="0.006975 0.02" pos="0.018 -0.022 -0.02" type="cylinder" conaffinity="0" friction="0.39" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.95 0.8 0.2 1" density="2700"/>
+                        <site name="peg_true" size="0.002" pos="-0.0195 -0.0155 0" quat="0.312909 0 0 -0.949783" group="4"/>
+                      </body>
+                    </body>
+                  </body>
+                </body>
+              </body>
+            </body>
+          </body>
+        </body>
+      </body>
+    </body>
+  </worldbody>
+
+  <actuator>
+    <general name="ur5e_shoulder_pan" joint="ur5e_shoulder_pan" ctrlrange="-6.28319 6.28319" ctrllimited="true" forcelimited="true" forcerange="-150 150" input="pos" biastype="affine" gainprm="100000" biasprm="0 -100000 -1300"/>
+    <general name="ur5e_shoulder_lift" joint="ur5e_shoulder_lift" ctrlrange="-6.28319 6.28319" ctrllimited="true" forcelimited="true" forcerange="-150 150" input="pos" biastype="affine" gainprm="100000" biasprm="0 -100000 -1300"/>
+    <general name="ur5e_elbow" joint="ur5e_elbow" ctrlrange="-3.14159 3.14159" ctrllimited="true" forcelimited="true" forcerange="-150 150" input="pos" biastype="affine" gainprm="60000" biasprm="0 -60000 -700"/>
+    <general name="ur5e_wrist_1" joint="ur5e_wrist_1" ctrlrange="-6.28319 6.28319" ctrllimited="true" forcelimited="true" forcerange="-28 28" input="pos" biastype="affine" gainprm="10000" biasprm="0 -10000 -70"/>
+    <general name="ur5e_wrist_2" joint="ur5e_wrist_2" ctrlrange="-6.28319 6.28319" ctrllimited="true" forcelimited="true" forcerange="-28 28" input="pos" biastype="affine" gainprm="10000" biasprm="0 -10000 -70"/>
+    <general name="ur5e_wrist_3" joint="ur5e_wrist_3" ctrlrange="-6.28319 6.28319" ctrllimited="true" forcelimited="true" forcerange="-28 28" input="pos" biastype="affine" gainprm="10000" biasprm="0 -10000 -70"/>
+  </actuator>
+
+  <sensor>
+    <force site="ft" name="ft_force"/>
+    <torque site="ft" name="ft_torque"/>
+  </sensor>
+</mujoco>

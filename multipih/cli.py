@@ -1,0 +1,105 @@
+"""The ``multipih`` command line: thin over the library.
+
+Subcommands: ``validate-sim``, ``generate-models``, ``experiment <name>`` (each experiment module
+``multipih.experiment.<name>`` provides ``add_arguments(parser)`` and ``run(args) -> int``),
+and the commands later issues add (``demo``, ``view``).
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import json
+import sys
+from collections.abc import Sequence
+
+from multipih import __version__
+from multipih.exceptions import MultipihError
+
+EXPERIMENTS = ("estimation", "stage1", "table3", "pipeline")
+COMMANDS = ("demo", "view")  # modules multipih.<name>_cli with add_arguments / run, if present
+
+
+def _validate_sim(args: argparse.Namespace) -> int:
+    from multipih.experiment.validate import validate
+    from multipih.geometry import load_set
+
+    peg_set = load_set(args.set)
+    report = validate(peg_set, drive=args.drive, n_segments=args.segments)
+    print(report.table())
+    print(json.dumps(report.figures, sort_keys=True))
+    return 0 if report.passed else 1
+
+
+def _generate_models(args: argparse.Namespace) -> int:
+    from multipih.model.generate import generate_models
+
+    written = generate_models(args.out)
+    for p in written:
+        print(p)
+    return 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    ap = argparse.ArgumentParser(
+        prog="multipih",
+        description="Robotic multiple peg-in-hole insertion guided by force/torque (MuJoCo).",
+    )
+    ap.add_argument("--version", action="version", version=f"multipih {__version__}")
+    sub = ap.add_subparsers(dest="command", required=True)
+
+    v = sub.add_parser(
+        "validate-sim",
+        help="physics self-check of a peg-hole set (exits non-zero when a check fails)",
+        description="Runs the physics checks and prints a table and a final JSON line.",
+    )
+    v.add_argument("--set", default="Q1", help="Q1, Q2, Q3 or a path to a spec .toml (default Q1)")
+    v.add_argument("--drive", default="ur5e", choices=["ur5e", "wrist"], help="default ur5e")
+    v.add_argument("--segments", type=int, default=24, help="boxes per hole ring (default 24)")
+    v.set_defaults(func=_validate_sim)
+
+    g = sub.add_parser("generate-models", help="write the MJCF and set files under models/")
+    g.add_argument("--out", default="models", help="output folder (default models/)")
+    g.set_defaults(func=_generate_models)
+
+    exp = sub.add_parser("experiment", help="run an experiment protocol")
+    exp_sub = exp.add_subparsers(dest="experiment", required=True)
+    for name in EXPERIMENTS:
+        try:
+            mod = importlib.import_module(f"multipih.experiment.{name}")
+        except ModuleNotFoundError as exc:
+            if exc.name == f"multipih.experiment.{name}":
+                continue
+            raise
+        p = exp_sub.add_parser(name, help=(mod.__doc__ or name).strip().splitlines()[0])
+        mod.add_arguments(p)
+        p.set_defaults(func=mod.run)
+
+    for name in COMMANDS:
+        try:
+            mod = importlib.import_module(f"multipih.{name}_cli")
+        except ModuleNotFoundError as exc:
+            if exc.name == f"multipih.{name}_cli":
+                continue
+            raise
+        p = sub.add_parser(name, help=(mod.__doc__ or name).strip().splitlines()[0])
+        mod.add_arguments(p)
+        p.set_defaults(func=mod.run)
+    return ap
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        return int(args.func(args))
+    except MultipihError as exc:
+        print(f"multipih: error: {exc}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("multipih: interrupted", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())

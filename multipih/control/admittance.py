@@ -1,0 +1,144 @@
+"""Task-space admittance in the nominal peg frame {p̄}, per axis.
+
+The virtual dynamics, per axis i of (x, y, z, α, β, γ):
+
+    M_i a_i + D_i v_i + K_i x_i = e_i,     e = w - w_des
+
+where ``w`` is the F/T reading (the environment's push on the pegs) and ``w_des`` the wanted
+reading: pressing down with 5 N means ``w_des = (0, 0, +5, 0, 0, 0)``. Moving along the error
+nulls it: too little push from the environment (e < 0) moves the pegs towards it. ``x`` is the
+offset from the pose at reset, in the commanded frame; the command is the increment ``v Δt``.
+Integration is semi-implicit Euler (velocity first), exact for the closed-form check in the tests
+to O(Δt).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from multipih._validate import as_vector, check_positive
+from multipih.control.base import Controller
+from multipih.exceptions import ConfigError
+from multipih.sim.types import Observation, PoseIncrement
+
+
+@dataclass(frozen=True)
+class AdmittanceConfig:
+    """Per-axis admittance parameters (a scalar is broadcast to all six axes).
+
+    Attributes:
+        mass: virtual inertia M [kg, kg·m²].
+        stiffness: virtual stiffness K [N/m, N·m/rad]; 0 for pure force tracking.
+        damping: virtual damping D [N·s/m, N·m·s/rad]; if ``None``, from ``damping_ratio``.
+        damping_ratio: ζ, used where ``damping`` is ``None``: D = 2ζ√(MK) (needs K > 0).
+        wrench_des: the wanted F/T reading [N, N·m].
+        max_vel: velocity limit per axis [m/s, rad/s].
+        max_wrench_error: the force error is clipped to this per axis [N, N·m].
+        dt_s: control period [s].
+    """
+
+    mass: object = (3.0, 3.0, 3.0, 0.04, 0.04, 0.04)
+    stiffness: object = (1000.0, 1000.0, 1000.0, 20.0, 20.0, 20.0)
+    damping: object | None = None
+    damping_ratio: float = 2.8
+    wrench_des: object = 0.0
+    max_vel: object = (0.02, 0.02, 0.02, 0.2, 0.2, 0.2)
+    max_wrench_error: object = (30.0, 30.0, 30.0, 3.0, 3.0, 3.0)
+    dt_s: float = 0.002
+
+    def __post_init__(self) -> None:
+        M = as_vector("mass", self.mass, 6)
+        K = as_vector("stiffness", self.stiffness, 6)
+        if np.any(M <= 0):
+            raise ConfigError(f"mass: expected values > 0, got {M.tolist()}")
+        if np.any(K < 0):
+            raise ConfigError(f"stiffness: expected values >= 0, got {K.tolist()}")
+        if self.damping is None:
+            check_positive("damping_ratio", self.damping_ratio)
+            if np.any(K == 0):
+                raise ConfigError(
+                    "damping: expected explicit values where stiffness is 0 "
+                    f"(damping_ratio needs K > 0), got stiffness {K.tolist()}"
+                )
+            D = 2.0 * self.damping_ratio * np.sqrt(M * K)
+        else:
+            D = as_vector("damping", self.damping, 6)
+            if np.any(D < 0):
+                raise ConfigError(f"damping: expected values >= 0, got {D.tolist()}")
+        vmax = as_vector("max_vel", self.max_vel, 6)
+        emax = as_vector("max_wrench_error", self.max_wrench_error, 6)
+        if np.any(vmax <= 0):
+            raise ConfigError(f"max_vel: expected values > 0, got {vmax.tolist()}")
+        if np.any(emax <= 0):
+            raise ConfigError(f"max_wrench_error: expected values > 0, got {emax.tolist()}")
+        check_positive("dt_s", self.dt_s)
+        for name, v in (
+            ("mass", M),
+            ("stiffness", K),
+            ("damping", D),
+            ("max_vel", vmax),
+            ("max_wrench_error", emax),
+        ):
+            v.setflags(write=False)
+            object.__setattr__(self, name, v)
+        wd = as_vector("wrench_des", self.wrench_des, 6)
+        wd.setflags(write=False)
+        object.__setattr__(self, "wrench_des", wd)
+        object.__setattr__(self, "damping_ratio", float(self.damping_ratio))
+
+    def natural_frequency(self) -> np.ndarray:
+        """ω_n = √(K/M) per axis [rad/s]."""
+        return np.sqrt(np.asarray(self.stiffness) / np.asarray(self.mass))
+
+    def check_stable(self) -> None:
+        """Refuse parameters the discrete integrator cannot run stably at dt_s."""
+        M, K, D = (np.asarray(x) for x in (self.mass, self.stiffness, self.damping))
+        wn_dt = np.sqrt(K / M) * self.dt_s
+        d_dt = D / M * self.dt_s
+        if np.any(wn_dt > 1.0) or np.any(d_dt > 1.5):
+            raise ConfigError(
+                "admittance: expected √(K/M)·dt <= 1 and D/M·dt <= 1.5 for a stable discrete "
+                f"update at dt = {self.dt_s} s, got {wn_dt.round(3).tolist()} and "
+                f"{d_dt.round(3).tolist()}"
+            )
+
+
+class AdmittanceController(Controller):
+    """Moves the pegs along the wrench error through a virtual mass-spring-damper."""
+
+    def __init__(self, config: AdmittanceConfig | None = None) -> None:
+        self.config = config or AdmittanceConfig()
+        self.config.check_stable()
+        c = self.config
+        self._M = np.asarray(c.mass, dtype=float)
+        self._D = np.asarray(c.damping, dtype=float)
+        self._K = np.asarray(c.stiffness, dtype=float)
+        self._vmax = np.asarray(c.max_vel, dtype=float)
+        self._emax = np.asarray(c.max_wrench_error, dtype=float)
+        self.wrench_des = np.array(c.wrench_des, dtype=float)
+        self.x = np.zeros(6)
+        self.v = np.zeros(6)
+
+    def reset(self, obs: Observation) -> None:
+        self.x = np.zeros(6)
+        self.v = np.zeros(6)
+
+    def set_wrench_des(self, wrench_des: np.ndarray) -> None:
+        self.wrench_des = as_vector("wrench_des", wrench_des, 6).copy()
+
+    def velocity(self, wrench: np.ndarray) -> np.ndarray:
+        """Advance the virtual dynamics with a reading; returns the new velocity (a copy)."""
+        dt = self.config.dt_s
+        e = np.clip(wrench - self.wrench_des, -self._emax, self._emax)
+        if not math.isfinite(float(e.sum())):
+            raise ConfigError("admittance: the wrench reading is not finite")
+        a = (e - self._D * self.v - self._K * self.x) / self._M
+        self.v = np.clip(self.v + dt * a, -self._vmax, self._vmax)
+        self.x = self.x + dt * self.v
+        return self.v.copy()
+
+    def step(self, obs: Observation) -> PoseIncrement:
+        return PoseIncrement(self.velocity(obs.wrench_pbar) * self.config.dt_s)

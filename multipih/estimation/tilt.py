@@ -1,0 +1,252 @@
+"""Grasp tilt θ̂ from a window of contact wrenches (paper 002, Eq. 8) and the offset (Eq. 9)."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from multipih.estimation._common import (
+    FloatArray,
+    Loss,
+    as_wrench_window,
+    check_in_contact,
+    check_loss,
+    loss_values,
+)
+from multipih.estimation.statics import PegHoleGeometry, _kernel, root_offset_m
+from multipih.exceptions import EstimationError
+
+__all__ = ["TiltEstimate", "estimate_tilt"]
+
+MIN_TILT_SAMPLES = 5
+_N_COARSE = 97
+_N_FINE = 17
+_N_LEVELS = 2
+
+
+@dataclass(frozen=True)
+class TiltEstimate:
+    """Result of :func:`estimate_tilt`.
+
+    Attributes:
+        theta_rad: θ̂ [rad] (check ``success``).
+        theta_std_rad: 1-σ uncertainty of θ̂ from the residual curvature [rad].
+        delta_d_m: Eq. 9, R − r cos θ̂: the tip centre lies this far inward of the hole axis [m].
+        root_offset_m: x of O_p from the hole axis, l sin θ̂ − (R − r cos θ̂) [m]; the
+            translation that centres the peg after rotating by −θ̂ about O_p is −root_offset_m.
+        moment_bias_nm: fitted moment offset [N·m] (0 unless ``fit_moment_bias``).
+        residual_rms_nm: RMS of the moment residuals at θ̂ [N·m].
+        alternatives_rad: other local minima that fit about as well (empty if θ̂ is unique).
+        success: False when θ̂ sits on a bound or the press is outside the contact cone.
+        message: why, in words.
+        n_samples: samples used.
+    """
+
+    theta_rad: float
+    theta_std_rad: float
+    delta_d_m: float
+    root_offset_m: float
+    moment_bias_nm: float
+    residual_rms_nm: float
+    alternatives_rad: tuple[float, ...]
+    success: bool
+    message: str
+    n_samples: int
+
+
+def estimate_tilt(
+    wrench_window_pbar: Any,
+    mu: float,
+    geometry: PegHoleGeometry,
+    *,
+    theta_bounds_rad: tuple[float, float] | None = None,
+    loss: Loss = "l1",
+    sense: int = 1,
+    wedge: bool = True,
+    fit_moment_bias: bool = False,
+    min_force_N: float = 0.5,
+    f_scale_nm: float = 0.005,
+) -> TiltEstimate:
+    """θ̂ = argmin_θ Σ loss(m̂_y(μ, f_x, f_z, θ) − m_y,i) over a window (Eq. 8).
+
+    The model is linear in the force, m̂_y = A(θ) f_x + B(θ) f_z, so a coarse grid of (A, B)
+    over the bounds is scored against the whole window at once, then refined on nested grids and
+    a parabola through the last three points.
+
+    Args:
+        wrench_window_pbar: (n, 6) contact wrenches (environment on the peg plate) at O_p in {p̄}.
+        mu: friction coefficient (from :func:`estimate_friction`).
+        geometry: peg-hole geometry.
+        theta_bounds_rad: search interval; default (max(0.5°, model minimum), 80°).
+        loss: "l1" (Eq. 8), "l2" or "soft_l1".
+        sense: impending rotation sense of the statics (see ``statics``).
+        wedge: 3-D N2 edge friction (μ/ρ); False for the paper's planar model.
+        fit_moment_bias: also fit a constant moment offset (sensor bias drift); needs a window
+            whose press varies (e.g. two press levels), otherwise a bias cannot be told from θ.
+        min_force_N: samples with |(f_x, f_z)| below this are refused as not in contact.
+        f_scale_nm: residual scale of "soft_l1" [N·m].
+
+    Raises:
+        EstimationError: wrong shape, too few samples, NaN/inf, not in contact, bad bounds.
+    """
+    check_loss(loss)
+    w = as_wrench_window("wrench_window_pbar", wrench_window_pbar, MIN_TILT_SAMPLES)
+    if not (math.isfinite(mu) and mu >= 0.0):
+        raise EstimationError(f"mu: expected a friction coefficient >= 0, got {mu!r}")
+    lo, hi = _bounds(theta_bounds_rad, geometry)
+    fx, fz, my = w[:, 0], w[:, 2], w[:, 4]
+    n = fx.size
+    check_in_contact("wrench_window_pbar", fx, fz, min_force_N)
+    if fit_moment_bias:
+        spread = float(np.sqrt(np.var(fx) + np.var(fz)))
+        if spread < 0.5:
+            raise EstimationError(
+                f"fit_moment_bias: the press does not vary within the window (force spread "
+                f"{spread:.3g} N < 0.5 N), so a moment bias cannot be told from θ; "
+                f"use a window with at least two press levels"
+            )
+
+    if sense not in (1, -1):
+        raise EstimationError(f"sense: expected +1 or -1, got {sense!r}")
+    sg, mu_f = float(sense), float(mu)
+
+    def residual_matrix(theta: FloatArray) -> tuple[FloatArray, FloatArray]:
+        a, b, *_ = _kernel(theta, mu_f, geometry, sg, wedge)
+        r = a[:, None] * fx + b[:, None] * fz - my
+        if fit_moment_bias:
+            bias = np.median(r, axis=1) if loss == "l1" else r.mean(axis=1)
+            r = r - bias[:, None]
+        else:
+            bias = np.zeros(theta.size)
+        return r, bias
+
+    grid = np.linspace(lo, hi, _N_COARSE)
+    r_coarse, _ = residual_matrix(grid)
+    costs = loss_values(r_coarse, loss, f_scale_nm)
+    k = int(np.argmin(costs))
+    alternatives = _alternatives(grid, loss_values(r_coarse, "l2", f_scale_nm), k, n)
+    t_grid, c_grid = grid, costs
+    for _ in range(_N_LEVELS):
+        a_lo = t_grid[max(k - 1, 0)]
+        a_hi = t_grid[min(k + 1, t_grid.size - 1)]
+        t_grid = np.linspace(a_lo, a_hi, _N_FINE)
+        c_grid = loss_values(residual_matrix(t_grid)[0], loss, f_scale_nm)
+        k = int(np.argmin(c_grid))
+    theta_hat = float(t_grid[k])
+    if 0 < k < t_grid.size - 1:
+        c0, c1, c2 = c_grid[k - 1], c_grid[k], c_grid[k + 1]
+        den = c0 - 2.0 * c1 + c2
+        if den > 0.0:
+            step = t_grid[1] - t_grid[0]
+            theta_hat = float(t_grid[k] + 0.5 * step * (c0 - c2) / den)
+
+    r_hat, bias_arr = residual_matrix(np.array([theta_hat]))
+    bias = -float(bias_arr[0])  # measured = model + bias
+    r = r_hat[0]
+    rms = float(np.sqrt(np.mean(r * r)))
+    std = _theta_std(theta_hat, r, fx, fz, mu_f, geometry, sg, wedge, fit_moment_bias, lo, hi)
+
+    _, _, d1x, d1z, d2x, d2z = _kernel(np.array([theta_hat]), mu_f, geometry, sg, wedge)
+    det = d1x * d2z - d2x * d1z
+    t1 = (d2z * fx - d2x * fz) / det
+    t2 = (-d1z * fx + d1x * fz) / det
+    frac_out = float(np.mean((t1 < 0.0) | (t2 < 0.0)))
+    span = hi - lo
+    on_bound = min(theta_hat - lo, hi - theta_hat) <= 1e-4 * span
+    success = not on_bound and frac_out <= 0.5
+    notes = []
+    if on_bound:
+        notes.append(
+            f"θ̂ = {math.degrees(theta_hat):.3f}° is on a bound of theta_bounds_rad "
+            f"({math.degrees(lo):.3f}°, {math.degrees(hi):.3f}°): not determined inside them"
+        )
+    if frac_out > 0.5:
+        notes.append(
+            f"at θ̂ the press is outside the model's contact cone for {100 * frac_out:.0f} % of "
+            f"samples (a solved normal force < 0): wrong sense, regime or not a constrained state"
+        )
+    if alternatives:
+        alt = ", ".join(f"{math.degrees(t):.2f}°" for t in alternatives)
+        notes.append(f"ambiguous: other minima fit about as well at {alt}")
+    message = "; ".join(notes) if notes else "converged"
+    return TiltEstimate(
+        theta_rad=theta_hat,
+        theta_std_rad=std,
+        delta_d_m=float(geometry.hole_radius_m - geometry.peg_radius_m * math.cos(theta_hat)),
+        root_offset_m=float(root_offset_m(theta_hat, geometry)),
+        moment_bias_nm=bias,
+        residual_rms_nm=rms,
+        alternatives_rad=alternatives,
+        success=success,
+        message=message,
+        n_samples=n,
+    )
+
+
+def _bounds(
+    theta_bounds_rad: tuple[float, float] | None, geometry: PegHoleGeometry
+) -> tuple[float, float]:
+    lo_model, hi_model = geometry.min_tilt_rad, geometry.max_tilt_rad
+    if theta_bounds_rad is None:
+        return max(math.radians(0.5), lo_model * 1.001), math.radians(80.0)
+    try:
+        lo, hi = (float(v) for v in theta_bounds_rad)
+    except (TypeError, ValueError):
+        raise EstimationError(
+            f"theta_bounds_rad: expected (lo, hi) in rad, got {theta_bounds_rad!r}"
+        ) from None
+    if not (math.isfinite(lo) and math.isfinite(hi) and lo < hi):
+        raise EstimationError(
+            f"theta_bounds_rad: expected finite lo < hi, got {theta_bounds_rad!r}"
+        )
+    if lo < lo_model or hi >= hi_model:
+        raise EstimationError(
+            f"theta_bounds_rad: the model covers [{lo_model:.6g}, {hi_model:.6g}) rad, "
+            f"got ({lo!r}, {hi!r})"
+        )
+    return lo, hi
+
+
+def _alternatives(grid: FloatArray, costs_l2: FloatArray, k_best: int, n: int) -> tuple[float, ...]:
+    """Other local minima of the L2 cost within Δχ² = 4 of the best (σ² from the best fit)."""
+    best = float(costs_l2[k_best])
+    sigma2 = max(best / max(n - 1, 1), 1e-18)
+    inner = (costs_l2[1:-1] <= costs_l2[:-2]) & (costs_l2[1:-1] <= costs_l2[2:])
+    idx = np.flatnonzero(inner) + 1
+    sep = 4 * (grid[1] - grid[0])
+    out = [
+        float(grid[i])
+        for i in idx
+        if abs(grid[i] - grid[k_best]) > sep and costs_l2[i] - best <= 4.0 * sigma2
+    ]
+    return tuple(out)
+
+
+def _theta_std(
+    theta: float,
+    r: FloatArray,
+    fx: FloatArray,
+    fz: FloatArray,
+    mu: float,
+    geometry: PegHoleGeometry,
+    sense: float,
+    wedge: bool,
+    fit_bias: bool,
+    lo: float,
+    hi: float,
+) -> float:
+    """Gauss–Newton σ_θ = σ_res / ||∂m̂/∂θ|| (with the bias column projected out)."""
+    h = 1e-5 * max(1.0, theta)
+    t = np.clip(np.array([theta - h, theta + h]), lo, hi)
+    a, b, *_ = _kernel(t, mu, geometry, sense, wedge)
+    jac = ((a[1] - a[0]) * fx + (b[1] - b[0]) * fz) / (t[1] - t[0])
+    dof = r.size - 1 - int(fit_bias)
+    if fit_bias:
+        jac = jac - jac.mean()
+    norm2 = float(np.sum(jac * jac))
+    if dof <= 0 or norm2 <= 0.0:
+        return float("inf")
+    return float(math.sqrt(float(np.sum(r * r)) / dof / norm2))

@@ -1,0 +1,501 @@
+"""The simulator core: one class owns MjModel/MjData and is the only place that steps physics."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import mujoco
+import numpy as np
+
+from multipih.exceptions import CommandError, KinematicsError, MultipihError
+from multipih.geometry import PegHoleSet
+from multipih.geometry.transforms import (
+    inv_T,
+    make_T,
+    quat_from_matrix,
+    rotx,
+    roty,
+    rotz,
+    so3_exp,
+    so3_log,
+)
+from multipih.model import scene as sc
+from multipih.sim.drives import Drive, UR5eDrive, WristDrive
+from multipih.sim.sensor import SensorConfig, SensorModel
+from multipih.sim.types import (
+    Command,
+    Contact,
+    GroundTruth,
+    InitialDeviation,
+    Observation,
+    Outcome,
+    OutcomeKind,
+    PoseIncrement,
+    PoseTarget,
+    SimConfig,
+)
+
+_WARNING_IDS = np.array(
+    [
+        int(mujoco.mjtWarning.mjWARN_BADQACC),
+        int(mujoco.mjtWarning.mjWARN_BADQVEL),
+        int(mujoco.mjtWarning.mjWARN_BADQPOS),
+        int(mujoco.mjtWarning.mjWARN_CONTACTFULL),
+        int(mujoco.mjtWarning.mjWARN_CNSTRFULL),
+    ]
+)
+
+
+def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """3-vector cross product without np.cross's overhead (~15 µs a call)."""
+    return np.array(
+        [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+    )
+
+
+@dataclass(frozen=True)
+class SimSetup:
+    """Everything that defines a simulator instance (and goes into result files)."""
+
+    peg_set: PegHoleSet
+    scene: sc.SceneConfig = field(default_factory=sc.SceneConfig)
+    sim: SimConfig = field(default_factory=SimConfig)
+    sensor: SensorConfig = field(default_factory=SensorConfig)
+
+
+class Sim:
+    """A peg-hole cell in MuJoCo, driven like a real one.
+
+    ``reset(seed, deviation)`` places the scene; ``step(command)`` runs one control period and
+    returns an :class:`Observation` — only what a real cell measures. The truth for scoring is
+    :meth:`ground_truth`; how the episode ended is :attr:`outcome` (failures are recorded there,
+    never raised).
+    """
+
+    def __init__(
+        self,
+        peg_set: PegHoleSet,
+        scene: sc.SceneConfig | None = None,
+        sim: SimConfig | None = None,
+        sensor: SensorConfig | None = None,
+    ) -> None:
+        self.setup = SimSetup(
+            peg_set, scene or sc.SceneConfig(), sim or SimConfig(), sensor or SensorConfig()
+        )
+        self.peg_set = peg_set
+        self.info = sc.scene_info(peg_set, self.setup.scene)
+        # compile from the MJCF text (as committed under models/ and as Pinocchio reads it), so
+        # that MuJoCo and Pinocchio see the very same numbers
+        self.mjcf = sc.to_mjcf(peg_set, self.setup.scene)
+        model = mujoco.MjModel.from_xml_string(self.mjcf)
+        self.model = model
+        self.data = mujoco.MjData(model)
+        dt = model.opt.timestep
+        n_sub = self.setup.sim.control_period_s / dt
+        if abs(n_sub - round(n_sub)) > 1e-6 or round(n_sub) < 1:
+            raise MultipihError(
+                f"control_period_s: expected a multiple of the physics timestep {dt} s, got "
+                f"{self.setup.sim.control_period_s}"
+            )
+        self.n_substeps = int(round(n_sub))
+        self.drive: Drive
+        if self.setup.scene.drive == "ur5e":
+            self.drive = UR5eDrive(model, self.info, self.mjcf)
+        else:
+            self.drive = WristDrive(model, self.info)
+        self._ids(model)
+        self.sensor = SensorModel(self.setup.sensor, dt)
+        self._T_pbar_flange = inv_T(self.info.T_flange_pbar)
+        self._outcome = Outcome(OutcomeKind.ABORTED, 0.0, "not reset")
+        self._deviation = InitialDeviation()
+
+    # -- setup -----------------------------------------------------------------------------
+
+    def _ids(self, m: mujoco.MjModel) -> None:
+        def bid(name: str) -> int:
+            return int(mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, name))
+
+        self._bid_flange = bid(self.info.flange_body)
+        self._bid_tool = bid(sc.TOOL)
+        self._bid_plate = bid(sc.PEG_PLATE)
+        self._bid_holes = bid(sc.HOLE_PLATE)
+        self._sid_ft = int(mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_SITE, sc.FT_SITE))
+        jids = [int(mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, j)) for j in self.info.arm_joints]
+        self._qadr = np.array([m.jnt_qposadr[j] for j in jids])
+        self._dadr = np.array([m.jnt_dofadr[j] for j in jids])
+        aids = [int(mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_ACTUATOR, j)) for j in self.info.arm_joints]
+        self._aadr = np.array(aids)
+        fs = int(mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_SENSOR, sc.FT_FORCE))
+        ts = int(mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_SENSOR, sc.FT_TORQUE))
+        self._fadr = int(m.sensor_adr[fs])
+        self._tadr = int(m.sensor_adr[ts])
+        self._tool_mass = float(m.body_subtreemass[self._bid_tool])
+        self._gravity = np.array(m.opt.gravity)
+        self._peg_geoms = np.array(
+            [mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, f"peg{k}") for k in range(self.peg_set.n_pegs)]
+        )
+        tips = np.column_stack(
+            [self.peg_set.layout_m, np.full(self.peg_set.n_pegs, -self.peg_set.peg_length_m)]
+        )
+        self._tips_b = tips
+        self._holes_hb = np.column_stack([self.peg_set.layout_m, np.zeros(self.peg_set.n_pegs)])
+        # ring boxes for culling: inner-face normal n (plate frame, horizontal), plane offset o
+        box_ids, normals, offsets, depths, tangents, t_centre, t_half = [], [], [], [], [], [], []
+        R_hole = self.peg_set.hole_radius_m
+        for k in range(self.peg_set.n_pegs):
+            for i in range(self.setup.scene.n_segments):
+                for kind in ("seg", "chamfer"):
+                    gid = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, f"hole{k}_{kind}{i}")
+                    if gid < 0:
+                        continue
+                    a = 2 * math.pi * i / self.setup.scene.n_segments
+                    n = np.array([math.cos(a), math.sin(a), 0.0])
+                    box_ids.append(gid)
+                    normals.append(n)
+                    offsets.append(float(n[:2] @ self.peg_set.layout_m[k]) + R_hole)
+                    # radial extent of the box beyond its inner plane (conservative)
+                    size = m.geom_size[gid]
+                    far = 2.0 * size[0] if kind == "seg" else 2.0 * math.hypot(size[0], size[2])
+                    depths.append(float(far))
+                    t = np.array([-math.sin(a), math.cos(a), 0.0])
+                    tangents.append(t)
+                    t_centre.append(float(t[:2] @ self.peg_set.layout_m[k]))
+                    t_half.append(float(size[1]))
+        self._box_ids = np.array(box_ids, dtype=int)
+        self._box_n_hb = np.array(normals)
+        self._box_o = np.array(offsets)
+        self._box_o_far = self._box_o + np.array(depths)
+        self._box_t_hb = np.array(tangents)
+        self._box_t_lo = np.array(t_centre) - np.array(t_half)
+        self._box_t_hi = np.array(t_centre) + np.array(t_half)
+        self._box_aff = m.geom_conaffinity[self._box_ids].copy()
+        self._cull_every = 4  # control steps between culling tests
+        self._roots_b = np.column_stack([self.peg_set.layout_m, np.zeros(self.peg_set.n_pegs)])
+        T_tool_pbar = self.info.T_tool_pbar
+        self._R_pbar_ft = T_tool_pbar[:3, :3].T  # ft site frame == tool frame
+        self._p_pbar_ft = -T_tool_pbar[:3, :3].T @ T_tool_pbar[:3, 3]
+
+    # -- public API ------------------------------------------------------------------------
+
+    @property
+    def dt_s(self) -> float:
+        return self.setup.sim.control_period_s
+
+    @property
+    def outcome(self) -> Outcome:
+        return self._outcome
+
+    @property
+    def done(self) -> bool:
+        return self._outcome.done
+
+    @property
+    def time_s(self) -> float:
+        return float(self.data.time)
+
+    @property
+    def T_world_pbar_cmd(self) -> np.ndarray:
+        """The commanded nominal peg-frame pose (the robot's own set point)."""
+        return self._T_cmd.copy()
+
+    def reset(self, seed: int | None = 0, deviation: InitialDeviation | None = None) -> Observation:
+        """Place the scene with the given unknowns and start pose; tare the sensor."""
+        dev = deviation or InitialDeviation()
+        if not isinstance(dev, InitialDeviation):
+            raise MultipihError(f"deviation: expected InitialDeviation, got {type(dev).__name__}")
+        self._deviation = dev
+        self._rng = np.random.default_rng(seed)
+        m, d = self.model, self.data
+        mujoco.mj_resetData(m, d)
+        info = self.info
+        # grasp error: rotate the plate about the axes of {p} through O_p
+        R_err = roty(dev.grasp_tilt_rad) @ rotx(dev.grasp_rot_x_rad) @ rotz(dev.grasp_rot_z_rad)
+        T_tool_b = info.T_tool_pbar @ make_T(R_err) @ inv_T(info.T_b_p)
+        m.body_pos[self._bid_plate] = T_tool_b[:3, 3]
+        m.body_quat[self._bid_plate] = quat_from_matrix(T_tool_b[:3, :3])
+        # hole plate pose error, applied to {h}
+        T_world_h = info.T_world_h @ make_T(so3_exp(np.array(dev.hole_rot_h_rad)), np.array(dev.hole_offset_h_m))
+        T_world_hb = T_world_h @ inv_T(info.T_hb_h)
+        m.body_pos[self._bid_holes] = T_world_hb[:3, 3]
+        m.body_quat[self._bid_holes] = quat_from_matrix(T_world_hb[:3, :3])
+        self._T_world_hb_true = T_world_hb
+        self._T_world_h_true = T_world_h
+        self._holes_world = self._holes_hb @ T_world_hb[:3, :3].T + T_world_hb[:3, 3]
+        self._z_holes = T_world_hb[:3, 2].copy()
+        # start pose of the robot
+        start = (
+            np.array([0.0, 0.0, self.peg_set.peg_length_m + 0.02])
+            if dev.start_h_m is None
+            else np.array(dev.start_h_m)
+        )
+        T_start = info.T_world_h @ make_T(so3_exp(np.array(dev.start_rot_h_rad)), start)
+        T_flange = T_start @ self._T_pbar_flange
+        q0 = self.drive.home_q()
+        try:
+            if isinstance(self.drive, UR5eDrive):
+                q = self.drive.solve(T_flange, q0)
+            else:
+                q = self.drive.servo_targets(T_flange, q0)
+        except KinematicsError as exc:
+            raise MultipihError(f"start pose unreachable: {exc}") from exc
+        d.qpos[self._qadr] = q
+        d.ctrl[self._aadr] = q
+        mujoco.mj_forward(m, d)
+        for _ in range(int(round(self.setup.sim.settle_s / m.opt.timestep))):
+            mujoco.mj_step(m, d)
+        d.time = 0.0
+        self._warn0 = self._warning_count()
+        self._T_cmd = T_start.copy()
+        self._q_cmd = q.copy()
+        self.sensor.reset(self._rng, initial=self._true_wrench_ft())
+        self._outcome = Outcome(OutcomeKind.RUNNING, 0.0)
+        self._steps = 0
+        self._prev_ends = None
+        self._cull_countdown = 0
+        self._cull_interval = 1
+        m.geom_conaffinity[self._box_ids] = self._box_aff
+        return self._observe()
+
+    def step(self, command: Command | np.ndarray) -> Observation:
+        """Run one control period with the command; returns the observation after it."""
+        if self._outcome.done:
+            raise MultipihError(
+                f"step: the episode has ended ({self._outcome.kind.value}: {self._outcome.message}); "
+                f"call reset()"
+            )
+        T_new = self._next_target(command)
+        try:
+            q = self.drive.servo_targets(T_new @ self._T_pbar_flange, self._q_cmd)
+        except KinematicsError as exc:
+            kind = OutcomeKind.JOINT_LIMIT if "joint limit" in str(exc) else OutcomeKind.IK_FAILURE
+            self._outcome = Outcome(kind, self.time_s, str(exc))
+            return self._observe()
+        self._T_cmd = T_new
+        self._q_cmd = q
+        m, d = self.model, self.data
+        d.ctrl[self._aadr] = q
+        if self.setup.sim.cull_ring_contacts:
+            self._cull_countdown -= 1
+            if self._cull_countdown <= 0:
+                self._cull()
+                self._cull_countdown = self._cull_every
+        sensor = self.sensor
+        for _ in range(self.n_substeps):
+            mujoco.mj_step(m, d)
+            sensor.update(self._true_wrench_ft())
+        self._steps += 1
+        obs = self._observe()
+        self._check(obs)
+        return obs
+
+    def abort(self, message: str) -> None:
+        """End the episode on the caller's request (e.g. a controller's safe stop)."""
+        if not self._outcome.done:
+            self._outcome = Outcome(OutcomeKind.ABORTED, self.time_s, message)
+
+    # -- internals ---------------------------------------------------------------------------
+
+    def _next_target(self, command: Command | np.ndarray) -> np.ndarray:
+        cfg = self.setup.sim
+        if isinstance(command, PoseTarget):
+            T = np.array(command.T_world_pbar)
+            dp = float(np.linalg.norm(T[:3, 3] - self._T_cmd[:3, 3]))
+            dr = float(np.linalg.norm(so3_log(self._T_cmd[:3, :3].T @ T[:3, :3])))
+            if dp > cfg.max_step_m or dr > cfg.max_step_rad:
+                raise CommandError(
+                    f"PoseTarget: expected a step within {cfg.max_step_m} m and {cfg.max_step_rad} rad "
+                    f"of the current command per period, got {dp:.6f} m and {dr:.6f} rad "
+                    f"(plan a trajectory: multipih.sim.motion)"
+                )
+            return T
+        if not isinstance(command, PoseIncrement):
+            command = PoseIncrement(command)  # validates shape and finiteness
+        delta = command.delta_pbar
+        dp = math.sqrt(delta[0] ** 2 + delta[1] ** 2 + delta[2] ** 2)
+        dr = math.sqrt(delta[3] ** 2 + delta[4] ** 2 + delta[5] ** 2)
+        if dp > cfg.max_step_m or dr > cfg.max_step_rad:
+            raise CommandError(
+                f"PoseIncrement: expected |Δp| <= {cfg.max_step_m} m and |Δr| <= {cfg.max_step_rad} "
+                f"rad per period, got {dp:.6f} m and {dr:.6f} rad"
+            )
+        return self._T_cmd @ make_T(so3_exp(delta[3:]), delta[:3])
+
+    def _cull(self) -> None:
+        """Switch off ring boxes that no peg can reach during the coming control period."""
+        d = self.data
+        R = d.xmat[self._bid_plate].reshape(3, 3)
+        p = d.xpos[self._bid_plate]
+        Thb = self._T_world_hb_true
+        # pegs' end centres in the hole-plate frame
+        R_hb = Thb[:3, :3].T @ R
+        p_hb = Thb[:3, :3].T @ (p - Thb[:3, 3])
+        ends = np.vstack([self._roots_b @ R_hb.T, self._tips_b @ R_hb.T]) + p_hb
+        if self._prev_ends is None:
+            travel = 0.0
+        else:
+            travel = float(np.max(np.abs(ends - self._prev_ends))) / self._cull_interval
+        self._prev_ends = ends
+        self._cull_interval = self._cull_every
+        # how far the pegs may move before the next test: 4x their recent speed, plus the gap
+        # between the command and the flange (the servo closes it), over the interval
+        T_fl = np.eye(4)
+        T_fl[:3, :3] = d.xmat[self._bid_flange].reshape(3, 3)
+        T_fl[:3, 3] = d.xpos[self._bid_flange]
+        gap_T = inv_T(T_fl @ self.info.T_flange_pbar) @ self._T_cmd
+        lever = self.peg_set.peg_length_m + self.peg_set.peg_plate_radius_mm / 1000.0
+        gap = float(np.linalg.norm(gap_T[:3, 3])) + lever * float(np.linalg.norm(so3_log(gap_T[:3, :3])))
+        margin = 4.0 * travel * self._cull_every + 2.0 * gap + 1e-5
+        n = self.peg_set.n_pegs
+        roots, tips = ends[:n], ends[n:]
+        # boxes lie below the top face (z <= 0): clip each axis segment at z_c, the highest a
+        # point of the axis can be while its rim still reaches z = margin
+        axis = roots - tips
+        length = self.peg_set.peg_length_m
+        tilt_xy = np.sqrt(axis[:, 0] ** 2 + axis[:, 1] ** 2) / length
+        z_c = margin + self.peg_set.peg_radius_m * tilt_xy
+        above_tip = tips[:, 2] > z_c
+        dz = np.where(np.abs(axis[:, 2]) > 1e-12, axis[:, 2], 1e-12)
+        frac = np.clip((z_c - tips[:, 2]) / dz, 0.0, 1.0)
+        roots = np.where((roots[:, 2] > z_c)[:, None], tips + frac[:, None] * axis, roots)
+        proj_r = roots @ self._box_n_hb.T  # (n, B)
+        proj_t = tips @ self._box_n_hb.T
+        r = self.peg_set.peg_radius_m
+        sup = np.maximum(proj_r, proj_t) + r
+        inf = np.minimum(proj_r, proj_t) - r
+        # a box lies between its inner-face plane and a plane beyond its far side, and within
+        # its tangential half-width: three separating axes
+        tan_r = roots @ self._box_t_hb.T
+        tan_t = tips @ self._box_t_hb.T
+        reach_k = (
+            (sup >= self._box_o - margin)
+            & (inf <= self._box_o_far + margin)
+            & (np.maximum(tan_r, tan_t) + r >= self._box_t_lo - margin)
+            & (np.minimum(tan_r, tan_t) - r <= self._box_t_hi + margin)
+        )
+        reach_k[above_tip] = False
+        reach = reach_k.any(axis=0)
+        self.model.geom_conaffinity[self._box_ids] = np.where(reach, self._box_aff, 0)
+
+    def _true_wrench_ft(self) -> np.ndarray:
+        """The tared wrench the environment exerts on the tool, in the sensor frame, about its origin."""
+        d = self.data
+        raw_f = d.sensordata[self._fadr : self._fadr + 3]
+        raw_t = d.sensordata[self._tadr : self._tadr + 3]
+        R = d.site_xmat[self._sid_ft].reshape(3, 3)
+        fg_world = self._tool_mass * self._gravity
+        r = d.subtree_com[self._bid_tool] - d.site_xpos[self._sid_ft]
+        tg_world = _cross(r, fg_world)
+        out = np.empty(6)
+        out[:3] = -raw_f - R.T @ fg_world
+        out[3:] = -raw_t - R.T @ tg_world
+        return out
+
+    def _to_pbar(self, w_ft: np.ndarray) -> np.ndarray:
+        f = self._R_pbar_ft @ w_ft[:3]
+        t = self._R_pbar_ft @ w_ft[3:] + _cross(self._p_pbar_ft, f)
+        return np.concatenate([f, t])
+
+    def _observe(self) -> Observation:
+        d = self.data
+        T_flange = np.eye(4)
+        T_flange[:3, :3] = d.xmat[self._bid_flange].reshape(3, 3)
+        T_flange[:3, 3] = d.xpos[self._bid_flange]
+        return Observation(
+            t_s=float(d.time),
+            wrench_pbar=self._to_pbar(self.sensor.reading),
+            T_world_flange=T_flange,
+            T_world_pbar=T_flange @ self.info.T_flange_pbar,
+            q=d.qpos[self._qadr].copy(),
+            qd=d.qvel[self._dadr].copy(),
+        )
+
+    def _warning_count(self) -> int:
+        return int(self.data.warning.number[_WARNING_IDS].sum())
+
+    def _peg_state(self) -> tuple[np.ndarray, np.ndarray]:
+        d = self.data
+        R = d.xmat[self._bid_plate].reshape(3, 3)
+        tips = self._tips_b @ R.T + d.xpos[self._bid_plate]
+        rel = self._holes_world - tips
+        depth = rel @ self._z_holes
+        lateral = np.linalg.norm(rel - np.outer(depth, self._z_holes), axis=1)
+        return depth, lateral
+
+    def _max_penetration(self) -> float:
+        d = self.data
+        if d.ncon == 0:
+            return 0.0
+        return float(max(0.0, -np.min(d.contact.dist[: d.ncon])))
+
+    def _check(self, obs: Observation) -> None:
+        cfg = self.setup.sim
+        d = self.data
+        t = float(d.time)
+        if self._warning_count() > self._warn0 or not math.isfinite(float(d.qvel.sum())):
+            self._outcome = Outcome(OutcomeKind.UNSTABLE, t, "MuJoCo warning or non-finite state")
+            return
+        pen = self._max_penetration()
+        if pen > cfg.penetration_limit_m:
+            self._outcome = Outcome(
+                OutcomeKind.UNSTABLE, t, f"penetration {pen * 1e6:.1f} µm > {cfg.penetration_limit_m * 1e6:.1f} µm"
+            )
+            return
+        w = obs.wrench_pbar
+        if not math.isfinite(float(w.sum())):
+            self._outcome = Outcome(OutcomeKind.SENSOR_FAULT, t, "non-finite F/T reading (dropout or fault)")
+            return
+        if self.sensor.saturated(self.sensor.reading):
+            self._outcome = Outcome(OutcomeKind.SENSOR_FAULT, t, "F/T reading saturated")
+            return
+        fn = math.sqrt(float(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]))
+        if fn > cfg.force_limit_n:
+            self._outcome = Outcome(OutcomeKind.FORCE_LIMIT, t, f"|f| = {fn:.1f} N > {cfg.force_limit_n:.1f} N")
+            return
+        depth, _ = self._peg_state()
+        if cfg.stop_on_success and float(depth.min()) >= self.peg_set.peg_length_m - cfg.success_tolerance_m:
+            self._outcome = Outcome(OutcomeKind.SUCCESS, t, "all pegs at full depth")
+            return
+        if t >= cfg.time_limit_s - 1e-9:
+            self._outcome = Outcome(OutcomeKind.TIMEOUT, t, f"time limit {cfg.time_limit_s} s")
+
+    # -- ground truth -----------------------------------------------------------------------
+
+    def ground_truth(self, with_contacts: bool = False) -> GroundTruth:
+        """The simulator's truth now. For scoring and scripted demonstrators only."""
+        m, d = self.model, self.data
+        T_plate = np.eye(4)
+        T_plate[:3, :3] = d.xmat[self._bid_plate].reshape(3, 3)
+        T_plate[:3, 3] = d.xpos[self._bid_plate]
+        T_world_p = T_plate @ self.info.T_b_p
+        T_world_h = self._T_world_h_true
+        depth, lateral = self._peg_state()
+        contacts: list[Contact] = []
+        if with_contacts:
+            f6 = np.zeros(6)
+            for i in range(d.ncon):
+                c = d.contact[i]
+                mujoco.mj_contactForce(m, d, i, f6)
+                frame = np.asarray(c.frame).reshape(3, 3)
+                contacts.append(
+                    Contact(
+                        geom1=mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_GEOM, c.geom1) or "",
+                        geom2=mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_GEOM, c.geom2) or "",
+                        pos_world_m=np.array(c.pos),
+                        normal_world=frame[0].copy(),
+                        force_world_n=frame.T @ f6[:3],
+                        dist_m=float(c.dist),
+                    )
+                )
+        return GroundTruth(
+            t_s=float(d.time),
+            deviation=self._deviation,
+            T_world_p=T_world_p,
+            T_world_h=T_world_h.copy(),
+            T_h_p=inv_T(T_world_h) @ T_world_p,
+            peg_depth_m=depth,
+            peg_lateral_m=lateral,
+            max_penetration_m=self._max_penetration(),
+            wrench_true_pbar=self._to_pbar(self._true_wrench_ft()),
+            contacts=tuple(contacts),
+        )
