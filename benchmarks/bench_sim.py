@@ -56,7 +56,12 @@ def time_block(fn, n: int) -> float:
 
 def bench(set_name: str, drive: str, steps: int, segments: int) -> list[dict]:
     ps = load_set(set_name)
-    sim = Sim(ps, SceneConfig(drive=drive, n_segments=segments), SimConfig(time_limit_s=1e6, stop_on_success=False), SensorConfig())
+    sim = Sim(
+        ps,
+        SceneConfig(drive=drive, n_segments=segments),
+        SimConfig(time_limit_s=1e6, stop_on_success=False),
+        SensorConfig(),
+    )
     rows = []
     for state in ("free", "walls", "seated"):
         reach_state(sim, state)
@@ -67,11 +72,11 @@ def bench(set_name: str, drive: str, steps: int, segments: int) -> list[dict]:
         zero = np.zeros(6)
         for _ in range(5):
             mujoco.mj_copyData(d, m, snapshot)
-            ours.append(time_block(lambda: sim.step(zero), steps // 5))
+            ours.append(time_block(lambda z=zero: sim.step(z), steps // 5))
             aff = m.geom_conaffinity.copy()
             m.geom_conaffinity[sim._box_ids] = sim._box_aff  # everything collidable
             mujoco.mj_copyData(d, m, snapshot)
-            bare.append(time_block(lambda: [mujoco.mj_step(m, d) for _ in range(sim.n_substeps)], steps // 5))
+            bare.append(time_block(lambda m=m, d=d: mujoco.mj_step(m, d), steps // 5))
             m.geom_conaffinity[:] = aff
         t_ours = statistics.median(ours)
         t_bare = statistics.median(bare)
@@ -92,7 +97,9 @@ def bench(set_name: str, drive: str, steps: int, segments: int) -> list[dict]:
 
 
 def main() -> None:
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap = argparse.ArgumentParser(
+        description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
     ap.add_argument("--set", default="Q1")
     ap.add_argument("--drives", nargs="+", default=["wrist", "ur5e"])
     ap.add_argument("--steps", type=int, default=1500)
@@ -101,7 +108,10 @@ def main() -> None:
     rows = []
     for drive in args.drives:
         rows += bench(args.set, drive, args.steps, args.segments)
-    print(f"{'drive':6} {'state':7} {'ncon':>4} {'ours/s':>9} {'bare/s':>9} {'RTF':>6} {'ours/bare':>9}")
+    print(
+        f"{'drive':6} {'state':7} {'ncon':>4} {'ours/s':>9} {'bare/s':>9} {'RTF':>6} "
+        f"{'ours/bare':>9}"
+    )
     for r in rows:
         print(
             f"{r['drive']:6} {r['state']:7} {r['ncon']:4d} {r['our_steps_per_s']:9.0f} "

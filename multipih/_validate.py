@@ -61,7 +61,9 @@ def as_vector(
     try:
         arr = np.asarray(value, dtype=float)
     except (TypeError, ValueError):
-        raise err(f"{name}: expected a number or a sequence of {size} numbers, got {value!r}") from None
+        raise err(
+            f"{name}: expected a number or a sequence of {size} numbers, got {value!r}"
+        ) from None
     if arr.ndim == 0:
         arr = np.full(size, float(arr))
     if arr.shape != (size,):

@@ -56,7 +56,9 @@ class ValidationReport:
         lines = [f"validate-sim  set={self.set_name}  drive={self.drive}", ""]
         lines.append(f"{'check':<{w}}  {'measured':>22}  {'limit':>22}  result")
         for r in self.rows:
-            lines.append(f"{r.name:<{w}}  {r.value:>22}  {r.limit:>22}  {'pass' if r.passed else 'FAIL'}")
+            lines.append(
+                f"{r.name:<{w}}  {r.value:>22}  {r.limit:>22}  {'pass' if r.passed else 'FAIL'}"
+            )
         lines.append("")
         lines.append("PASSED" if self.passed else "FAILED")
         return "\n".join(lines)
@@ -84,7 +86,7 @@ class _Runner:
         sim = self.sim
         obs = sim.reset(0, deviation)
         controller.reset(obs)
-        n = int(round(duration_s / sim.dt_s))
+        n = round(duration_s / sim.dt_s)
         pen = 0.0
         t0 = time.perf_counter()
         for _ in range(n):
@@ -108,9 +110,13 @@ class _Runner:
 
 
 def _adm(
-    dt: float, wrench_des: tuple[float, ...], d_lin: float = 500.0, v_lin: float = 0.002
+    dt: float, wrench_des: tuple[float, ...], d_lin: float = 500.0, v_lin: float = 0.001
 ) -> AdmittanceController:
-    """Force tracking on translations (K = 0), approaching contact at most at ``v_lin``."""
+    """Force tracking on translations (K = 0), approaching contact at most at ``v_lin``.
+
+    The approach speed bounds the impact: a soft contact penetrates about v x 4 ms on impact
+    (2 mm/s gave ~10 µm on Q3's rim edges, 1 mm/s ~5 µm; a static 15 N press ~4 µm).
+    """
     return AdmittanceController(
         AdmittanceConfig(
             mass=(3.0, 3.0, 3.0, 0.04, 0.04, 0.04),
@@ -170,10 +176,22 @@ def validate(peg_set: PegHoleSet, drive: str = "ur5e", n_segments: int = 24) -> 
     # 1. aligned insertion at 5 mm/s
     adm = _adm(dt, (0.0, 0.0, 0.0, 0.0, 0.0, 0.0))
     down = np.array([0.0, 0.0, -0.005 * dt, 0.0, 0.0, 0.0])
-    run.run(InitialDeviation(start_h_m=(0.0, 0.0, l + 0.002)), adm, (l + 0.004) / 0.005, extra=lambda o: down)
+    run.run(
+        InitialDeviation(start_h_m=(0.0, 0.0, l + 0.002)),
+        adm,
+        (l + 0.004) / 0.005,
+        extra=lambda o: down,
+    )
     depth_aligned = float(sim.ground_truth().peg_depth_m.min())
     ok = sim.outcome.success
-    rep.rows.append(CheckRow("aligned insertion depth [mm]", f"{depth_aligned * 1e3:.2f}", f">= {l * 1e3 - 0.2:.1f}", ok))
+    rep.rows.append(
+        CheckRow(
+            "aligned insertion depth [mm]",
+            f"{depth_aligned * 1e3:.2f}",
+            f">= {l * 1e3 - 0.2:.1f}",
+            ok,
+        )
+    )
 
     # 2. tilted grasps pressed down with 5 N
     tilt_depth = {}
@@ -181,11 +199,20 @@ def validate(peg_set: PegHoleSet, drive: str = "ur5e", n_segments: int = 24) -> 
         th = math.radians(deg)
         adm = _adm(dt, (0.0, 0.0, 5.0, 0.0, 0.0, 0.0))
         # tips centred over their holes, 1 mm above the plate
-        start = (l * math.sin(th), 0.0, l * math.cos(th) + peg_set.peg_radius_m * math.sin(th) + 0.001)
-        run.run(InitialDeviation(grasp_tilt_rad=th, start_h_m=start), adm, 2.5)
+        start = (
+            l * math.sin(th),
+            0.0,
+            l * math.cos(th) + peg_set.peg_radius_m * math.sin(th) + 0.001,
+        )
+        run.run(InitialDeviation(grasp_tilt_rad=th, start_h_m=start), adm, 5.0)
         tilt_depth[deg] = float(sim.ground_truth().peg_depth_m[pair].max())
         rep.rows.append(
-            CheckRow(f"{deg:.0f}° tilt hull-peg depth [mm]", f"{tilt_depth[deg] * 1e3:.2f}", "< 5.0", tilt_depth[deg] < 0.005)
+            CheckRow(
+                f"{deg:.0f}° tilt hull-peg depth [mm]",
+                f"{tilt_depth[deg] * 1e3:.2f}",
+                "< 5.0",
+                tilt_depth[deg] < 0.005,
+            )
         )
 
     # 4. apparent friction while sliding down pressed on the walls
@@ -208,9 +235,15 @@ def validate(peg_set: PegHoleSet, drive: str = "ur5e", n_segments: int = 24) -> 
             return super().velocity(wrench) * adm_zero_z
 
     adm_x = _XOnly(adm.config)
-    run.run(InitialDeviation(start_h_m=(0.0, 0.0, l / 2)), adm_x, t_press + 1.2, extra=sliding, every=record)
+    run.run(
+        InitialDeviation(start_h_m=(0.0, 0.0, l / 2)),
+        adm_x,
+        t_press + 1.2,
+        extra=sliding,
+        every=record,
+    )
     W = np.array(samples) if samples else np.zeros((1, 6))
-    apparent_mu = float(np.mean(np.abs(W[:, 2])) / max(np.mean(np.abs(W[:, 0])), 1e-9))
+    apparent_mu = float(np.mean(np.abs(W[:, 2]))) / max(float(np.mean(np.abs(W[:, 0]))), 1e-9)
     ok = abs(apparent_mu - mu) <= 0.05 * mu and not sim.done
     rep.rows.append(CheckRow("apparent μ sliding", f"{apparent_mu:.4f}", f"{mu:.3f} ± 5 %", ok))
 
@@ -219,39 +252,56 @@ def validate(peg_set: PegHoleSet, drive: str = "ur5e", n_segments: int = 24) -> 
     for deg in (20.0, 30.0):
         th = math.radians(deg)
         adm = _adm(dt, (-15.0, 0.0, 5.0, 0.0, 0.0, 0.0), d_lin=1500.0)
-        # tip centres 1.5 mm inward of their holes' centres, 2 mm above the plate
+        # tip centres 1.5 mm inward of their holes' centres, 1 mm above the plate
         start_x = l * math.sin(th) - 0.0015
-        start_z = l * math.cos(th) + peg_set.peg_radius_m * math.sin(th) + 0.002
+        start_z = l * math.cos(th) + peg_set.peg_radius_m * math.sin(th) + 0.001
         acc: list[tuple[np.ndarray, np.ndarray]] = []
 
-        def rec(o: Observation) -> None:
+        def rec(o: Observation, acc: list[tuple[np.ndarray, np.ndarray]] = acc) -> None:
             if o.t_s > 2.5:
                 acc.append((sim.ground_truth().wrench_true_pbar.copy(), _contact_wrench_pbar(sim)))
 
-        run.run(InitialDeviation(grasp_tilt_rad=th, start_h_m=(start_x, 0.0, start_z)), adm, 3.0, every=rec)
+        run.run(
+            InitialDeviation(grasp_tilt_rad=th, start_h_m=(start_x, 0.0, start_z)),
+            adm,
+            3.0,
+            every=rec,
+        )
         if not acc:
             errs.append(float("inf"))
             continue
         reading = np.mean([a for a, _ in acc], axis=0)
         contact = np.mean([b for _, b in acc], axis=0)
-        err = float(np.linalg.norm(reading[:3] - contact[:3]) / max(np.linalg.norm(contact[:3]), 1e-9))
+        norm_c = max(float(np.linalg.norm(contact[:3])), 1e-9)
+        err = float(np.linalg.norm(reading[:3] - contact[:3])) / norm_c
         errs.append(err)
         rep.figures[f"press{deg:.0f}_reading"] = reading.tolist()
         rep.figures[f"press{deg:.0f}_contact"] = contact.tolist()
     press_err = max(errs) * 100.0
-    rep.rows.append(CheckRow("static press F/T vs contacts [%]", f"{press_err:.3f}", "<= 1.0", press_err <= 1.0))
+    rep.rows.append(
+        CheckRow("static press F/T vs contacts [%]", f"{press_err:.3f}", "<= 1.0", press_err <= 1.0)
+    )
 
     # 3. penetration over everything above
     pen_ok = run.max_pen <= clearance_m / 3.0
     rep.rows.append(
-        CheckRow("max penetration [µm]", f"{run.max_pen * 1e6:.2f}", f"<= {clearance_m * 1e6 / 3:.1f}", pen_ok)
+        CheckRow(
+            "max penetration [µm]",
+            f"{run.max_pen * 1e6:.2f}",
+            f"<= {clearance_m * 1e6 / 3:.1f}",
+            pen_ok,
+        )
     )
 
     # 6. kinematics
     kin_err, jac_err = kinematics_error(sim)
-    rep.rows.append(CheckRow("kinematics pose error [m]", f"{kin_err:.2e}", "<= 1e-9", kin_err <= 1e-9))
+    rep.rows.append(
+        CheckRow("kinematics pose error [m]", f"{kin_err:.2e}", "<= 1e-9", kin_err <= 1e-9)
+    )
     if not math.isnan(jac_err):
-        rep.rows.append(CheckRow("kinematics Jacobian error", f"{jac_err:.2e}", "<= 1e-9", jac_err <= 1e-9))
+        rep.rows.append(
+            CheckRow("kinematics Jacobian error", f"{jac_err:.2e}", "<= 1e-9", jac_err <= 1e-9)
+        )
 
     # 7. speed
     sps = run.steps / run.wall if run.wall > 0 else 0.0

@@ -75,7 +75,11 @@ def hull_pair(spec: PegHoleSet) -> tuple[int, int]:
         others = [m for m in range(len(xy)) if m not in (i, j)]
         depth = min(float(np.dot(mid - xy[m], n)) for m in others)
         key = (i, j) if i < j else (j, i)
-        if best is None or depth > best[0] + 1e-9 or (abs(depth - best[0]) <= 1e-9 and key < best[1]):
+        if (
+            best is None
+            or depth > best[0] + 1e-9
+            or (abs(depth - best[0]) <= 1e-9 and key < best[1])
+        ):
             best = (depth, key)
     if best is None:
         raise AssertionError("a hull of >= 3 points has edges")  # pragma: no cover
@@ -118,7 +122,7 @@ def equivalent_plane(spec: PegHoleSet) -> EquivalentPlane:
     """The equivalent plane X_p O_p Z_p of the spec's hull pair."""
     i, j = hull_pair(spec)
     xy = spec.layout_m
-    mid, n, e = _edge_frame(xy, i, j) if len(xy) > 2 else _two_peg_frame(xy)
+    mid, n, _ = _edge_frame(xy, i, j) if len(xy) > 2 else _two_peg_frame(xy)
     x_p = np.array([n[0], n[1], 0.0])
     z_p = np.array([0.0, 0.0, 1.0])
     y_p = np.cross(z_p, x_p)

@@ -45,7 +45,8 @@ class PegHoleSet:
         peg_diameter_mm: peg diameter d [mm].
         hole_diameter_mm: hole diameter D [mm], D > d.
         peg_length_mm: peg length l [mm] (from the peg plate's bottom face to the tip).
-        hole_depth_mm: hole depth [mm]; at least the peg length so a full insertion seats the plates.
+        hole_depth_mm: hole depth [mm]; at least the peg length, so a full insertion seats the
+            plates.
         layout_mm: peg centres on the peg plate, ``((x, y), ...)`` [mm]; holes use the same layout.
         peg_plate_radius_mm: radius of the peg plate disc [mm].
         peg_plate_thickness_mm: thickness of the peg plate disc [mm].
@@ -128,9 +129,7 @@ class PegHoleSet:
         try:
             pts = [tuple(p) for p in layout]
         except TypeError:
-            raise SpecError(
-                f"layout_mm: expected a list of [x, y] pairs, got {layout!r}"
-            ) from None
+            raise SpecError(f"layout_mm: expected a list of [x, y] pairs, got {layout!r}") from None
         out: list[tuple[float, float]] = []
         for i, p in enumerate(pts):
             if len(p) != 2:
@@ -146,7 +145,8 @@ class PegHoleSet:
                 need = D + _MIN_WALL_MM
                 if dist < need:
                     raise SpecError(
-                        f"layout_mm: holes {i} and {j} overlap or leave less than {_MIN_WALL_MM} mm "
+                        f"layout_mm: holes {i} and {j} overlap or leave less than "
+                        f"{_MIN_WALL_MM} mm "
                         f"of wall: centre distance expected >= {need:.3f} mm (D + wall), "
                         f"got {dist:.3f} mm"
                     )
@@ -231,7 +231,7 @@ class PegHoleSet:
         data.update(changes)
         return PegHoleSet(**data)
 
-    # -- TOML in and out -----------------------------------------------------------------------------
+    # -- TOML in and out ---------------------------------------------------------------------
 
     @classmethod
     def from_dict(cls, data: dict[str, Any], *, source: str = "spec") -> PegHoleSet:
@@ -241,9 +241,7 @@ class PegHoleSet:
         valid = {f.name: f for f in fields(cls)}
         unknown = sorted(set(data) - set(valid))
         if unknown:
-            raise SpecError(
-                f"{source}: unknown key(s) {unknown}; valid keys: {sorted(valid)}"
-            )
+            raise SpecError(f"{source}: unknown key(s) {unknown}; valid keys: {sorted(valid)}")
         required = [n for n, f in valid.items() if _is_required(f)]
         missing = [n for n in required if n not in data]
         if missing:

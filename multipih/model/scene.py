@@ -85,10 +85,14 @@ class SceneConfig:
         if self.drive not in DRIVES:
             raise ConfigError(f"drive: expected one of {list(DRIVES)}, got {self.drive!r}")
         if not isinstance(self.n_segments, int) or not 8 <= self.n_segments <= 256:
-            raise ConfigError(f"n_segments: expected an integer in [8, 256], got {self.n_segments!r}")
+            raise ConfigError(
+                f"n_segments: expected an integer in [8, 256], got {self.n_segments!r}"
+            )
         check_positive("ring_thickness_mm", self.ring_thickness_mm)
         if not isinstance(self.physics, PhysicsOptions):
-            raise ConfigError(f"physics: expected PhysicsOptions, got {type(self.physics).__name__}")
+            raise ConfigError(
+                f"physics: expected PhysicsOptions, got {type(self.physics).__name__}"
+            )
         pos = as_vector("hole_plate_pos_world_m", self.hole_plate_pos_world_m, 3)
         object.__setattr__(self, "hole_plate_pos_world_m", tuple(float(v) for v in pos))
         check_range("hole_plate_yaw_rad", self.hole_plate_yaw_rad, -math.pi, math.pi)
@@ -252,7 +256,9 @@ def _check_own_hole_clear(
                 )
 
 
-def _add_hole_plate(spec: mujoco.MjSpec, peg_set: PegHoleSet, config: SceneConfig, info: SceneInfo) -> None:
+def _add_hole_plate(
+    spec: mujoco.MjSpec, peg_set: PegHoleSet, config: SceneConfig, info: SceneInfo
+) -> None:
     phys = config.physics
     body = spec.worldbody.add_body(name=HOLE_PLATE)
     body.pos = info.T_world_hb[:3, 3].tolist()
@@ -360,7 +366,13 @@ def _quat_mul(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 # -- tool: sensor, gripper, peg plate ---------------------------------------------------------
 
 
-def _add_tool(spec: mujoco.MjSpec, flange: mujoco.MjsBody, peg_set: PegHoleSet, config: SceneConfig, info: SceneInfo) -> None:
+def _add_tool(
+    spec: mujoco.MjSpec,
+    flange: mujoco.MjsBody,
+    peg_set: PegHoleSet,
+    config: SceneConfig,
+    info: SceneInfo,
+) -> None:
     phys = config.physics
     # sensor housing on the flange side (visual only)
     g = flange.add_geom(
@@ -422,7 +434,10 @@ def _add_tool(spec: mujoco.MjSpec, flange: mujoco.MjsBody, peg_set: PegHoleSet, 
     s.quat = quat_from_matrix(info.T_b_p[:3, :3]).tolist()
     s.size = [0.002, 0, 0]
     s.group = 4
-    for name, kind in ((FT_FORCE, mujoco.mjtSensor.mjSENS_FORCE), (FT_TORQUE, mujoco.mjtSensor.mjSENS_TORQUE)):
+    for name, kind in (
+        (FT_FORCE, mujoco.mjtSensor.mjSENS_FORCE),
+        (FT_TORQUE, mujoco.mjtSensor.mjSENS_TORQUE),
+    ):
         sens = spec.add_sensor(name=name, type=kind, objname=FT_SITE)
         sens.objtype = mujoco.mjtObj.mjOBJ_SITE
 
@@ -500,7 +515,9 @@ def build_spec(peg_set: PegHoleSet, config: SceneConfig | None = None) -> mujoco
     return spec
 
 
-def build_model(peg_set: PegHoleSet, config: SceneConfig | None = None) -> tuple[mujoco.MjModel, mujoco.MjSpec]:
+def build_model(
+    peg_set: PegHoleSet, config: SceneConfig | None = None
+) -> tuple[mujoco.MjModel, mujoco.MjSpec]:
     """Build and compile; returns the model and its spec."""
     spec = build_spec(peg_set, config)
     try:

@@ -39,7 +39,9 @@ class WristDrive:
         bid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, "wrist_base")
         from multipih.geometry.transforms import matrix_from_quat
 
-        self.T_world_base = make_T(matrix_from_quat(model.body_quat[bid]), model.body_pos[bid].copy())
+        self.T_world_base = make_T(
+            matrix_from_quat(model.body_quat[bid]), model.body_pos[bid].copy()
+        )
         self._T_base_world = inv_T(self.T_world_base)
 
     def fk(self, q: np.ndarray) -> np.ndarray:
@@ -73,7 +75,9 @@ class UR5eDrive:
         from multipih.sim.kinematics import ArmKinematics
 
         self.joint_names = info.arm_joints
-        self.kin = ArmKinematics(mjcf_xml, flange_frame=info.flange_body, joint_names=info.arm_joints)
+        self.kin = ArmKinematics(
+            mjcf_xml, flange_frame=info.flange_body, joint_names=info.arm_joints
+        )
         self._home = np.asarray(UR5E_HOME_Q, dtype=float)
 
     def fk(self, q: np.ndarray) -> np.ndarray:

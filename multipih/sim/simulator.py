@@ -98,7 +98,7 @@ class Sim:
                 f"control_period_s: expected a multiple of the physics timestep {dt} s, got "
                 f"{self.setup.sim.control_period_s}"
             )
-        self.n_substeps = int(round(n_sub))
+        self.n_substeps = round(n_sub)
         self.drive: Drive
         if self.setup.scene.drive == "ur5e":
             self.drive = UR5eDrive(model, self.info, self.mjcf)
@@ -121,10 +121,14 @@ class Sim:
         self._bid_plate = bid(sc.PEG_PLATE)
         self._bid_holes = bid(sc.HOLE_PLATE)
         self._sid_ft = int(mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_SITE, sc.FT_SITE))
-        jids = [int(mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, j)) for j in self.info.arm_joints]
+        jids = [
+            int(mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, j)) for j in self.info.arm_joints
+        ]
         self._qadr = np.array([m.jnt_qposadr[j] for j in jids])
         self._dadr = np.array([m.jnt_dofadr[j] for j in jids])
-        aids = [int(mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_ACTUATOR, j)) for j in self.info.arm_joints]
+        aids = [
+            int(mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_ACTUATOR, j)) for j in self.info.arm_joints
+        ]
         self._aadr = np.array(aids)
         fs = int(mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_SENSOR, sc.FT_FORCE))
         ts = int(mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_SENSOR, sc.FT_TORQUE))
@@ -133,7 +137,10 @@ class Sim:
         self._tool_mass = float(m.body_subtreemass[self._bid_tool])
         self._gravity = np.array(m.opt.gravity)
         self._peg_geoms = np.array(
-            [mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, f"peg{k}") for k in range(self.peg_set.n_pegs)]
+            [
+                mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, f"peg{k}")
+                for k in range(self.peg_set.n_pegs)
+            ]
         )
         tips = np.column_stack(
             [self.peg_set.layout_m, np.full(self.peg_set.n_pegs, -self.peg_set.peg_length_m)]
@@ -215,7 +222,9 @@ class Sim:
         m.body_pos[self._bid_plate] = T_tool_b[:3, 3]
         m.body_quat[self._bid_plate] = quat_from_matrix(T_tool_b[:3, :3])
         # hole plate pose error, applied to {h}
-        T_world_h = info.T_world_h @ make_T(so3_exp(np.array(dev.hole_rot_h_rad)), np.array(dev.hole_offset_h_m))
+        T_world_h = info.T_world_h @ make_T(
+            so3_exp(np.array(dev.hole_rot_h_rad)), np.array(dev.hole_offset_h_m)
+        )
         T_world_hb = T_world_h @ inv_T(info.T_hb_h)
         m.body_pos[self._bid_holes] = T_world_hb[:3, 3]
         m.body_quat[self._bid_holes] = quat_from_matrix(T_world_hb[:3, :3])
@@ -242,7 +251,7 @@ class Sim:
         d.qpos[self._qadr] = q
         d.ctrl[self._aadr] = q
         mujoco.mj_forward(m, d)
-        for _ in range(int(round(self.setup.sim.settle_s / m.opt.timestep))):
+        for _ in range(round(self.setup.sim.settle_s / m.opt.timestep)):
             mujoco.mj_step(m, d)
         d.time = 0.0
         self._warn0 = self._warning_count()
@@ -261,7 +270,8 @@ class Sim:
         """Run one control period with the command; returns the observation after it."""
         if self._outcome.done:
             raise MultipihError(
-                f"step: the episode has ended ({self._outcome.kind.value}: {self._outcome.message}); "
+                f"step: the episode has ended ({self._outcome.kind.value}: "
+                f"{self._outcome.message}); "
                 f"call reset()"
             )
         T_new = self._next_target(command)
@@ -304,7 +314,8 @@ class Sim:
             dr = float(np.linalg.norm(so3_log(self._T_cmd[:3, :3].T @ T[:3, :3])))
             if dp > cfg.max_step_m or dr > cfg.max_step_rad:
                 raise CommandError(
-                    f"PoseTarget: expected a step within {cfg.max_step_m} m and {cfg.max_step_rad} rad "
+                    f"PoseTarget: expected a step within {cfg.max_step_m} m and "
+                    f"{cfg.max_step_rad} rad "
                     f"of the current command per period, got {dp:.6f} m and {dr:.6f} rad "
                     f"(plan a trajectory: multipih.sim.motion)"
                 )
@@ -316,7 +327,8 @@ class Sim:
         dr = math.sqrt(delta[3] ** 2 + delta[4] ** 2 + delta[5] ** 2)
         if dp > cfg.max_step_m or dr > cfg.max_step_rad:
             raise CommandError(
-                f"PoseIncrement: expected |Δp| <= {cfg.max_step_m} m and |Δr| <= {cfg.max_step_rad} "
+                f"PoseIncrement: expected |Δp| <= {cfg.max_step_m} m and "
+                f"|Δr| <= {cfg.max_step_rad} "
                 f"rad per period, got {dp:.6f} m and {dr:.6f} rad"
             )
         return self._T_cmd @ make_T(so3_exp(delta[3:]), delta[:3])
@@ -344,7 +356,9 @@ class Sim:
         T_fl[:3, 3] = d.xpos[self._bid_flange]
         gap_T = inv_T(T_fl @ self.info.T_flange_pbar) @ self._T_cmd
         lever = self.peg_set.peg_length_m + self.peg_set.peg_plate_radius_mm / 1000.0
-        gap = float(np.linalg.norm(gap_T[:3, 3])) + lever * float(np.linalg.norm(so3_log(gap_T[:3, :3])))
+        gap = float(np.linalg.norm(gap_T[:3, 3])) + lever * float(
+            np.linalg.norm(so3_log(gap_T[:3, :3]))
+        )
         margin = 4.0 * travel * self._cull_every + 2.0 * gap + 1e-5
         n = self.peg_set.n_pegs
         roots, tips = ends[:n], ends[n:]
@@ -378,7 +392,7 @@ class Sim:
         self.model.geom_conaffinity[self._box_ids] = np.where(reach, self._box_aff, 0)
 
     def _true_wrench_ft(self) -> np.ndarray:
-        """The tared wrench the environment exerts on the tool, in the sensor frame, about its origin."""
+        """The tared wrench the environment exerts on the tool (sensor frame, about its origin)."""
         d = self.data
         raw_f = d.sensordata[self._fadr : self._fadr + 3]
         raw_t = d.sensordata[self._tadr : self._tadr + 3]
@@ -438,22 +452,31 @@ class Sim:
         pen = self._max_penetration()
         if pen > cfg.penetration_limit_m:
             self._outcome = Outcome(
-                OutcomeKind.UNSTABLE, t, f"penetration {pen * 1e6:.1f} µm > {cfg.penetration_limit_m * 1e6:.1f} µm"
+                OutcomeKind.UNSTABLE,
+                t,
+                f"penetration {pen * 1e6:.1f} µm > {cfg.penetration_limit_m * 1e6:.1f} µm",
             )
             return
         w = obs.wrench_pbar
         if not math.isfinite(float(w.sum())):
-            self._outcome = Outcome(OutcomeKind.SENSOR_FAULT, t, "non-finite F/T reading (dropout or fault)")
+            self._outcome = Outcome(
+                OutcomeKind.SENSOR_FAULT, t, "non-finite F/T reading (dropout or fault)"
+            )
             return
         if self.sensor.saturated(self.sensor.reading):
             self._outcome = Outcome(OutcomeKind.SENSOR_FAULT, t, "F/T reading saturated")
             return
         fn = math.sqrt(float(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]))
         if fn > cfg.force_limit_n:
-            self._outcome = Outcome(OutcomeKind.FORCE_LIMIT, t, f"|f| = {fn:.1f} N > {cfg.force_limit_n:.1f} N")
+            self._outcome = Outcome(
+                OutcomeKind.FORCE_LIMIT, t, f"|f| = {fn:.1f} N > {cfg.force_limit_n:.1f} N"
+            )
             return
         depth, _ = self._peg_state()
-        if cfg.stop_on_success and float(depth.min()) >= self.peg_set.peg_length_m - cfg.success_tolerance_m:
+        if (
+            cfg.stop_on_success
+            and float(depth.min()) >= self.peg_set.peg_length_m - cfg.success_tolerance_m
+        ):
             self._outcome = Outcome(OutcomeKind.SUCCESS, t, "all pegs at full depth")
             return
         if t >= cfg.time_limit_s - 1e-9:

@@ -16,7 +16,9 @@ def _vec6_command(name: str, value: object) -> np.ndarray:
     try:
         arr = np.array(value, dtype=float)
     except (TypeError, ValueError):
-        raise CommandError(f"{name}: expected 6 numbers (dx, dy, dz, dα, dβ, dγ), got {value!r}") from None
+        raise CommandError(
+            f"{name}: expected 6 numbers (dx, dy, dz, dα, dβ, dγ), got {value!r}"
+        ) from None
     if arr.shape != (6,):
         raise CommandError(f"{name}: expected shape (6,), got {arr.shape}")
     if not np.all(np.isfinite(arr)):
@@ -53,7 +55,9 @@ class PoseTarget:
         try:
             T = np.array(self.T_world_pbar, dtype=float)
         except (TypeError, ValueError):
-            raise CommandError(f"T_world_pbar: expected a 4x4 matrix, got {self.T_world_pbar!r}") from None
+            raise CommandError(
+                f"T_world_pbar: expected a 4x4 matrix, got {self.T_world_pbar!r}"
+            ) from None
         if T.shape != (4, 4):
             raise CommandError(f"T_world_pbar: expected shape (4, 4), got {T.shape}")
         if not np.all(np.isfinite(T)):

@@ -1,0 +1,169 @@
+"""A parallel, resumable trial runner.
+
+Every trial has a unique string id and a JSON-serialisable spec. Results are appended, one JSON
+line per finished trial, to ``results.jsonl`` in the output folder as they finish, so an
+interrupted run loses nothing it finished: rerunning skips the ids already there and repeats
+none. A trial function must be a module-level function (it runs in worker processes) taking the
+spec dict and returning a JSON-serialisable dict; an exception inside a trial is recorded as that
+trial's failure (``"error"`` key), never lost and never raised through the runner.
+
+Progress goes to stderr on a terminal and is quiet otherwise (no carriage-return spam in logs).
+"""
+
+from __future__ import annotations
+
+import concurrent.futures as cf
+import json
+import multiprocessing as mp
+import os
+import sys
+import time
+import traceback
+from collections.abc import Callable, Iterable
+from pathlib import Path
+from typing import Any
+
+from multipih.exceptions import ConfigError, DataFormatError
+
+TrialFn = Callable[[dict[str, Any]], dict[str, Any]]
+RESULTS = "results.jsonl"
+
+
+def load_results(out_dir: str | Path) -> dict[str, dict[str, Any]]:
+    """Finished trials by id. A last line cut by an interruption is ignored (and rewritten)."""
+    path = Path(out_dir) / RESULTS
+    done: dict[str, dict[str, Any]] = {}
+    if not path.is_file():
+        return done
+    lines = path.read_text(encoding="utf-8").splitlines()
+    for i, line in enumerate(lines):
+        if not line.strip():
+            continue
+        try:
+            rec = json.loads(line)
+        except json.JSONDecodeError:
+            if i == len(lines) - 1:
+                break  # a line cut by an interruption: that trial runs again
+            raise DataFormatError(f"{path}: line {i + 1} is not JSON") from None
+        if not isinstance(rec, dict) or "id" not in rec:
+            raise DataFormatError(f"{path}: line {i + 1} has no trial id")
+        done[str(rec["id"])] = rec
+    return done
+
+
+def _repair(path: Path) -> None:
+    """Drop a trailing partial line so appends start on a fresh line."""
+    if not path.is_file():
+        return
+    data = path.read_bytes()
+    if data and not data.endswith(b"\n"):
+        cut = data.rfind(b"\n")
+        path.write_bytes(data[: cut + 1] if cut >= 0 else b"")
+
+
+def _call(fn: TrialFn, spec: dict[str, Any]) -> dict[str, Any]:
+    t0 = time.perf_counter()
+    try:
+        out = dict(fn(spec))
+    except Exception as exc:  # recorded, not raised: one bad trial must not lose the others
+        out = {"error": f"{type(exc).__name__}: {exc}", "traceback": traceback.format_exc(limit=5)}
+    out["id"] = spec["id"]
+    out["wall_s"] = time.perf_counter() - t0
+    return out
+
+
+class _Progress:
+    def __init__(self, total: int, done: int, label: str) -> None:
+        self.total, self.done, self.label = total, done, label
+        self.tty = sys.stderr.isatty()
+        self.t0 = time.perf_counter()
+        self.start = done
+        self._show()
+
+    def _show(self) -> None:
+        if not self.tty:
+            return
+        el = time.perf_counter() - self.t0
+        n = self.done - self.start
+        eta = (self.total - self.done) * el / n if n else float("nan")
+        sys.stderr.write(
+            f"\r{self.label}: {self.done}/{self.total}  {el:6.0f}s elapsed  eta {eta:6.0f}s "
+        )
+        sys.stderr.flush()
+
+    def step(self) -> None:
+        self.done += 1
+        self._show()
+
+    def close(self) -> None:
+        if self.tty:
+            sys.stderr.write("\n")
+
+
+def run_trials(
+    fn: TrialFn,
+    specs: Iterable[dict[str, Any]],
+    out_dir: str | Path,
+    *,
+    processes: int | None = None,
+    label: str = "trials",
+) -> list[dict[str, Any]]:
+    """Run every trial not yet in ``out_dir/results.jsonl``; return all results in spec order.
+
+    Args:
+        fn: module-level trial function ``spec -> result``.
+        specs: trial specs, each with a unique ``"id"``.
+        out_dir: output folder (created).
+        processes: worker processes; ``None`` = all cores, 1 = in this process.
+        label: progress label.
+    """
+    specs = list(specs)
+    ids = [str(s.get("id", "")) for s in specs]
+    if any(not i for i in ids):
+        raise ConfigError("specs: every trial spec needs a non-empty 'id'")
+    if len(set(ids)) != len(ids):
+        dup = sorted({i for i in ids if ids.count(i) > 1})
+        raise ConfigError(f"specs: trial ids must be unique, repeated: {dup[:5]}")
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    path = out / RESULTS
+    _repair(path)
+    done = load_results(out)
+    todo = [s for s in specs if str(s["id"]) not in done]
+    n_proc = processes if processes is not None else (os.cpu_count() or 1)
+    prog = _Progress(len(specs), len(specs) - len(todo), label)
+    with path.open("a", encoding="utf-8") as fh:
+
+        def write(rec: dict[str, Any]) -> None:
+            fh.write(json.dumps(rec, sort_keys=True, default=_json_default) + "\n")
+            fh.flush()
+            os.fsync(fh.fileno())
+            done[str(rec["id"])] = rec
+            prog.step()
+
+        if n_proc <= 1 or len(todo) <= 1:
+            for s in todo:
+                write(_call(fn, s))
+        else:
+            ctx = mp.get_context("fork" if sys.platform.startswith("linux") else "spawn")
+            with cf.ProcessPoolExecutor(max_workers=n_proc, mp_context=ctx) as pool:
+                futs = [pool.submit(_call, fn, s) for s in todo]
+                try:
+                    for fut in cf.as_completed(futs):
+                        write(fut.result())
+                except KeyboardInterrupt:
+                    for f in futs:
+                        f.cancel()
+                    raise
+    prog.close()
+    return [done[i] for i in ids]
+
+
+def _json_default(o: Any) -> Any:
+    import numpy as np
+
+    if isinstance(o, np.generic):
+        return o.item()
+    if isinstance(o, np.ndarray):
+        return o.tolist()
+    raise TypeError(f"not JSON serialisable: {type(o).__name__}")

@@ -1,0 +1,62 @@
+"""The resumable trial runner: nothing lost, nothing repeated, failures recorded."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Any
+
+import pytest
+
+from multipih.exceptions import ConfigError
+from multipih.experiment.runner import RESULTS, load_results, run_trials
+
+CALLS = Path("calls.log")
+
+
+def _trial(spec: dict[str, Any]) -> dict[str, Any]:
+    with Path(spec["log"]).open("a") as fh:
+        fh.write(spec["id"] + "\n")
+    if spec.get("boom"):
+        raise ValueError("boom")
+    return {"square": spec["x"] ** 2}
+
+
+def _specs(tmp_path: Path, n: int) -> list[dict[str, Any]]:
+    return [{"id": f"t{i}", "x": i, "log": str(tmp_path / "calls.log")} for i in range(n)]
+
+
+@pytest.mark.parametrize("processes", [1, 2])
+def test_rerun_after_interruption_loses_nothing_and_repeats_nothing(
+    tmp_path: Path, processes: int
+) -> None:
+    out = tmp_path / "out"
+    specs = _specs(tmp_path, 8)
+    run_trials(_trial, specs[:3], out, processes=processes)  # "interrupted" after 3
+    # an interruption mid-write leaves a cut line: it is dropped and that trial reruns
+    with (out / RESULTS).open("a") as fh:
+        fh.write('{"id": "t3", "squ')
+    results = run_trials(_trial, specs, out, processes=processes)
+    assert [r["square"] for r in results] == [i * i for i in range(8)]
+    calls = (tmp_path / "calls.log").read_text().split()
+    assert sorted(calls) == sorted(f"t{i}" for i in range(8))  # each trial ran exactly once
+    run_trials(_trial, specs, out, processes=processes)  # a third run does nothing
+    assert len((tmp_path / "calls.log").read_text().split()) == 8
+    lines = (out / RESULTS).read_text().splitlines()
+    assert len(lines) == 8 and all(json.loads(line)["id"] for line in lines)
+
+
+def test_a_failing_trial_is_recorded_not_raised(tmp_path: Path) -> None:
+    specs = _specs(tmp_path, 3)
+    specs[1]["boom"] = True
+    res = run_trials(_trial, specs, tmp_path / "out", processes=1)
+    assert res[1]["error"] == "ValueError: boom"
+    assert "square" in res[0] and "square" in res[2]
+    assert set(load_results(tmp_path / "out")) == {"t0", "t1", "t2"}
+
+
+def test_trial_ids_must_be_unique(tmp_path: Path) -> None:
+    specs = _specs(tmp_path, 2)
+    specs[1]["id"] = "t0"
+    with pytest.raises(ConfigError, match="trial ids must be unique"):
+        run_trials(_trial, specs, tmp_path / "out")
