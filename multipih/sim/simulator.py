@@ -484,6 +484,31 @@ class Sim:
 
     # -- ground truth -----------------------------------------------------------------------
 
+    def contact_arrays(self) -> tuple[np.ndarray, np.ndarray]:
+        """All active contacts as arrays: positions (k, 3) and forces on geom2 (k, 3) [N], world.
+
+        Vectorised (elliptic cones: the first constraint row of a contact is its normal force,
+        the next two its friction along the contact frame's tangents); ground truth for
+        recording and scoring only.
+        """
+        d = self.data
+        n = d.ncon
+        if n == 0:
+            return np.zeros((0, 3)), np.zeros((0, 3))
+        con = d.contact
+        adr = con.efc_address[:n]
+        valid = adr >= 0
+        frame = con.frame[:n].reshape(n, 3, 3)
+        f = np.zeros((n, 3))
+        dim = con.dim[:n]
+        a = adr[valid]
+        f[valid, 0] = d.efc_force[a]
+        has_t = valid & (dim >= 3)
+        f[has_t, 1] = d.efc_force[adr[has_t] + 1]
+        f[has_t, 2] = d.efc_force[adr[has_t] + 2]
+        force_world = np.einsum("ki,kij->kj", f, frame)
+        return con.pos[:n].copy(), force_world
+
     def ground_truth(self, with_contacts: bool = False) -> GroundTruth:
         """The simulator's truth now. For scoring and scripted demonstrators only."""
         m, d = self.model, self.data

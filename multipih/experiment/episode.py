@@ -1,0 +1,306 @@
+"""Episode files: everything of one episode, to replay it, view it and reproduce it.
+
+Format (``.npz``, compressed; version 1) — documented in ``docs/episode.md``:
+
+- ``meta``: a JSON string with ``format = "multipih.episode"``, ``version``, ``created``,
+  ``package_version``, ``git_revision``, ``seed``, ``set`` (the spec as a dict), ``setup`` (scene,
+  sim and sensor configs), ``deviation`` (the ground-truth unknowns), ``controller`` (configs),
+  ``outcome`` (kind, t_s, message), ``stages`` (name, t_start_s, t_end_s), ``events`` (estimates
+  and other decisions: t_s, kind, values), ``stage_names``, ``substate_names``, ``n_pegs``,
+  ``joint_names``, ``peg_plate_pose`` / ``hole_plate_pose`` (the model's body pose at reset, 7
+  numbers each), and ``mjcf`` (the scene, so a viewer rebuilds it exactly).
+- arrays, one row per control step (N steps): ``t_s (N,)``, ``wrench_pbar (N, 6)`` (the
+  observation), ``pos_world_pbar (N, 3)``, ``quat_world_pbar (N, 4)`` (the measured nominal peg
+  frame), ``q (N, nq)``, ``command (N, 6)`` (the increment in {p̄}, or the target's change),
+  ``stage (N,)`` and ``substate (N,)`` (indices into the name lists), ``s_p (N,)`` (NaN when not
+  in stage 3), ``branch (N,)`` (−1 none, 0 impedance, 1 GMR), and ground truth for scoring:
+  ``gt_depth_m (N, n_pegs)``, ``gt_pos_h_p (N, 3)``, ``gt_rotvec_h_p (N, 3)`` (true peg frame in
+  the true hole frame), ``gt_wrench_pbar (N, 6)`` (noise-free), ``contact_count (N,)``,
+  ``contact_pos (N, K, 3)`` and ``contact_force (N, K, 3)`` (the K largest contacts, float32).
+"""
+
+from __future__ import annotations
+
+import datetime
+import json
+import subprocess
+import zipfile
+from dataclasses import asdict, dataclass, is_dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from multipih import __version__
+from multipih.exceptions import DataFormatError
+from multipih.geometry.transforms import quat_from_matrix, so3_log
+from multipih.sim import Observation, Outcome, Sim
+
+FORMAT = "multipih.episode"
+VERSION = 1
+MAX_CONTACTS = 16
+
+ARRAYS: dict[str, tuple[int | str, ...]] = {
+    "t_s": ("N",),
+    "wrench_pbar": ("N", 6),
+    "pos_world_pbar": ("N", 3),
+    "quat_world_pbar": ("N", 4),
+    "q": ("N", "nq"),
+    "command": ("N", 6),
+    "stage": ("N",),
+    "substate": ("N",),
+    "s_p": ("N",),
+    "branch": ("N",),
+    "gt_depth_m": ("N", "n_pegs"),
+    "gt_pos_h_p": ("N", 3),
+    "gt_rotvec_h_p": ("N", 3),
+    "gt_wrench_pbar": ("N", 6),
+    "contact_count": ("N",),
+    "contact_pos": ("N", MAX_CONTACTS, 3),
+    "contact_force": ("N", MAX_CONTACTS, 3),
+}
+
+
+def git_revision() -> str:
+    try:
+        out = subprocess.run(
+            ["git", "rev-parse", "--short", "HEAD"],
+            capture_output=True,
+            text=True,
+            timeout=5,
+            cwd=Path(__file__).resolve().parent,
+        )
+        return out.stdout.strip() or "unknown"
+    except (OSError, subprocess.SubprocessError):
+        return "unknown"
+
+
+def to_jsonable(obj: Any) -> Any:
+    """Dataclasses, numpy values and tuples to plain JSON values."""
+    if is_dataclass(obj) and not isinstance(obj, type):
+        return {k: to_jsonable(v) for k, v in asdict(obj).items()}
+    if isinstance(obj, dict):
+        return {str(k): to_jsonable(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [to_jsonable(v) for v in obj]
+    if isinstance(obj, np.ndarray):
+        return obj.tolist()
+    if isinstance(obj, np.generic):
+        return obj.item()
+    if hasattr(obj, "value") and hasattr(obj, "name") and not isinstance(obj, (int, float, str)):
+        return obj.value  # enums
+    return obj
+
+
+@dataclass
+class Episode:
+    """A loaded (or recorded) episode: metadata and per-step arrays."""
+
+    meta: dict[str, Any]
+    arrays: dict[str, np.ndarray]
+
+    @property
+    def n_steps(self) -> int:
+        return int(self.arrays["t_s"].shape[0])
+
+    @property
+    def outcome(self) -> dict[str, Any]:
+        return dict(self.meta.get("outcome", {}))
+
+    @property
+    def success(self) -> bool:
+        return self.outcome.get("kind") == "success"
+
+    def __getitem__(self, key: str) -> np.ndarray:
+        return self.arrays[key]
+
+    def save(self, path: str | Path) -> Path:
+        p = Path(path)
+        if p.suffix != ".npz":
+            p = p.with_suffix(".npz")
+        p.parent.mkdir(parents=True, exist_ok=True)
+        tmp = p.with_name(p.name + ".part")
+        with tmp.open("wb") as fh:
+            np.savez_compressed(fh, meta=np.array(json.dumps(self.meta)), **self.arrays)
+        tmp.replace(p)  # atomic: a reader never sees half a file
+        return p
+
+    @classmethod
+    def load(cls, path: str | Path) -> Episode:
+        p = Path(path)
+        if not p.is_file():
+            raise DataFormatError(f"episode file: expected an existing .npz file, got {str(p)!r}")
+        try:
+            with np.load(p, allow_pickle=False) as z:
+                files = set(z.files)
+                if "meta" not in files:
+                    raise DataFormatError(f"{p}: not a multipih episode (no 'meta' entry)")
+                meta = json.loads(str(z["meta"]))
+                arrays = {k: z[k] for k in files if k != "meta"}
+        except DataFormatError:
+            raise
+        except (zipfile.BadZipFile, EOFError, OSError, ValueError, KeyError) as exc:
+            raise DataFormatError(f"{p}: truncated or not an episode file ({exc})") from None
+        if not isinstance(meta, dict) or meta.get("format") != FORMAT:
+            raise DataFormatError(
+                f"{p}: expected format {FORMAT!r}, got {meta.get('format') if isinstance(meta, dict) else meta!r}"
+            )
+        if meta.get("version") != VERSION:
+            raise DataFormatError(f"{p}: expected version {VERSION}, got {meta.get('version')!r}")
+        ep = cls(meta, arrays)
+        ep.validate(str(p))
+        return ep
+
+    def validate(self, source: str = "episode") -> None:
+        missing = [k for k in ARRAYS if k not in self.arrays]
+        if missing:
+            raise DataFormatError(f"{source}: missing arrays {missing}")
+        n = self.arrays["t_s"].shape[0]
+        dims = {"N": n, "nq": len(self.meta.get("joint_names", [])), "n_pegs": self.meta.get("n_pegs")}
+        for k, shape in ARRAYS.items():
+            want = tuple(dims[s] if isinstance(s, str) else s for s in shape)
+            got = self.arrays[k].shape
+            if got != want:
+                raise DataFormatError(f"{source}: array {k!r}: expected shape {want}, got {got}")
+        for key in ("outcome", "stages", "events", "stage_names", "substate_names", "mjcf", "seed"):
+            if key not in self.meta:
+                raise DataFormatError(f"{source}: meta has no {key!r}")
+
+
+class EpisodeRecorder:
+    """Collects one episode step by step; ``finish(...)`` returns the :class:`Episode`."""
+
+    def __init__(self, sim: Sim, *, seed: int | None, controller: Any = None, record_contacts: bool = True) -> None:
+        self.sim = sim
+        self.seed = seed
+        self.controller = controller
+        self.record_contacts = record_contacts
+        self.stage_names: list[str] = []
+        self.substate_names: list[str] = []
+        self.stages: list[dict[str, Any]] = []
+        self.events: list[dict[str, Any]] = []
+        self._rows: dict[str, list[Any]] = {k: [] for k in ARRAYS}
+        m = sim.model
+        self._plate_pose = [*m.body_pos[sim._bid_plate].tolist(), *m.body_quat[sim._bid_plate].tolist()]
+        self._holes_pose = [*m.body_pos[sim._bid_holes].tolist(), *m.body_quat[sim._bid_holes].tolist()]
+
+    @staticmethod
+    def _index(names: list[str], name: str) -> int:
+        if name not in names:
+            names.append(name)
+        return names.index(name)
+
+    def record(
+        self,
+        obs: Observation,
+        command: np.ndarray | None = None,
+        *,
+        stage: str = "",
+        substate: str = "",
+        s_p: float = float("nan"),
+        branch: int = -1,
+    ) -> None:
+        """Add one control step (the observation after it and the command that led to it)."""
+        r = self._rows
+        si = self._index(self.stage_names, stage)
+        if not self.stages or self.stages[-1]["name"] != stage:
+            if self.stages:
+                self.stages[-1]["t_end_s"] = obs.t_s
+            self.stages.append({"name": stage, "t_start_s": obs.t_s, "t_end_s": obs.t_s})
+        self.stages[-1]["t_end_s"] = obs.t_s
+        r["t_s"].append(obs.t_s)
+        r["wrench_pbar"].append(obs.wrench_pbar)
+        r["pos_world_pbar"].append(obs.T_world_pbar[:3, 3])
+        r["quat_world_pbar"].append(quat_from_matrix(obs.T_world_pbar[:3, :3]))
+        r["q"].append(obs.q)
+        r["command"].append(np.zeros(6) if command is None else np.asarray(command, dtype=float))
+        r["stage"].append(si)
+        r["substate"].append(self._index(self.substate_names, substate))
+        r["s_p"].append(s_p)
+        r["branch"].append(branch)
+        gt = self.sim.ground_truth()
+        r["gt_depth_m"].append(gt.peg_depth_m)
+        r["gt_pos_h_p"].append(gt.T_h_p[:3, 3])
+        r["gt_rotvec_h_p"].append(so3_log(gt.T_h_p[:3, :3]))
+        r["gt_wrench_pbar"].append(gt.wrench_true_pbar)
+        pos = np.zeros((MAX_CONTACTS, 3), dtype=np.float32)
+        frc = np.zeros((MAX_CONTACTS, 3), dtype=np.float32)
+        count = 0
+        if self.record_contacts:
+            p, f = self.sim.contact_arrays()
+            count = len(p)
+            if count:
+                order = np.argsort(-np.linalg.norm(f, axis=1))[:MAX_CONTACTS]
+                pos[: len(order)] = p[order]
+                frc[: len(order)] = f[order]
+        r["contact_count"].append(count)
+        r["contact_pos"].append(pos)
+        r["contact_force"].append(frc)
+
+    def event(self, t_s: float, kind: str, **values: Any) -> None:
+        """A decision or estimate (e.g. ``kind="tilt_estimate", theta_rad=...``)."""
+        self.events.append({"t_s": float(t_s), "kind": kind, **to_jsonable(values)})
+
+    def finish(self, outcome: Outcome, **extra_meta: Any) -> Episode:
+        sim = self.sim
+        n = len(self._rows["t_s"])
+        arrays: dict[str, np.ndarray] = {}
+        dtypes = {"stage": np.int16, "substate": np.int16, "branch": np.int8, "contact_count": np.int32}
+        for k, shape in ARRAYS.items():
+            rows = self._rows[k]
+            if rows:
+                arr = np.asarray(rows)
+            else:
+                dims = {"N": 0, "nq": len(sim.info.arm_joints), "n_pegs": sim.peg_set.n_pegs}
+                arr = np.zeros(tuple(dims[s] if isinstance(s, str) else s for s in shape))
+            if k in dtypes:
+                arr = arr.astype(dtypes[k])
+            elif k.startswith("contact_"):
+                arr = arr.astype(np.float32)
+            arrays[k] = arr
+        meta: dict[str, Any] = {
+            "format": FORMAT,
+            "version": VERSION,
+            "created": datetime.datetime.now(datetime.UTC).isoformat(timespec="seconds"),
+            "package_version": __version__,
+            "git_revision": git_revision(),
+            "seed": self.seed,
+            "set": sim.peg_set.to_dict(),
+            "setup": {
+                "scene": to_jsonable(sim.setup.scene),
+                "sim": to_jsonable(sim.setup.sim),
+                "sensor": to_jsonable(sim.setup.sensor),
+            },
+            "deviation": to_jsonable(sim.ground_truth().deviation),
+            "controller": to_jsonable(self.controller),
+            "outcome": {"kind": outcome.kind.value, "t_s": outcome.t_s, "message": outcome.message},
+            "stages": self.stages,
+            "events": self.events,
+            "stage_names": self.stage_names,
+            "substate_names": self.substate_names,
+            "n_pegs": sim.peg_set.n_pegs,
+            "pair": list(sim.info.pair),
+            "joint_names": list(sim.info.arm_joints),
+            "peg_plate_pose": self._plate_pose,
+            "hole_plate_pose": self._holes_pose,
+            "n_steps": n,
+            "mjcf": sim.mjcf,
+            **to_jsonable(extra_meta),
+        }
+        ep = Episode(meta, arrays)
+        ep.validate()
+        return ep
+
+
+def episode_files(path: str | Path) -> list[Path]:
+    """Episode files at a path: the file itself, or the ``*.npz`` in a folder (recursively)."""
+    p = Path(path)
+    if p.is_file():
+        return [p]
+    if p.is_dir():
+        return sorted(q for q in p.rglob("*.npz") if q.is_file())
+    raise DataFormatError(f"episodes: expected an episode file or a folder, got {str(p)!r}")
+
+
+__all__ = ["ARRAYS", "FORMAT", "VERSION", "Episode", "EpisodeRecorder", "episode_files", "git_revision"]
+
