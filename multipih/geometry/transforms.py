@@ -45,12 +45,25 @@ def skew(v: np.ndarray) -> np.ndarray:
 
 
 def so3_exp(w: np.ndarray) -> np.ndarray:
-    """Rotation matrix of a rotation vector (Rodrigues)."""
-    th = float(np.linalg.norm(w))
-    if th < 1e-12:
-        return np.eye(3) + skew(w)
-    k = skew(np.asarray(w) / th)
-    return np.eye(3) + math.sin(th) * k + (1.0 - math.cos(th)) * (k @ k)
+    """Rotation matrix of a rotation vector (Rodrigues), in scalar math (it runs every step)."""
+    x, y, z = float(w[0]), float(w[1]), float(w[2])
+    th2 = x * x + y * y + z * z
+    if th2 < 1e-24:
+        return np.array([[1.0, -z, y], [z, 1.0, -x], [-y, x, 1.0]])
+    th = math.sqrt(th2)
+    if th < 1e-4:  # series, accurate to 1e-17 here
+        a = 1.0 - th2 / 6.0
+        b = 0.5 - th2 / 24.0
+    else:
+        a = math.sin(th) / th
+        b = (1.0 - math.cos(th)) / th2
+    return np.array(
+        [
+            [1.0 - b * (y * y + z * z), b * x * y - a * z, b * x * z + a * y],
+            [b * x * y + a * z, 1.0 - b * (x * x + z * z), b * y * z - a * x],
+            [b * x * z - a * y, b * y * z + a * x, 1.0 - b * (x * x + y * y)],
+        ]
+    )
 
 
 def so3_log(R: np.ndarray) -> np.ndarray:

@@ -88,6 +88,8 @@ class SensorModel:
     def reset(self, rng: np.random.Generator, initial: np.ndarray | None = None) -> None:
         """Tare: bias to zero, filter state to ``initial`` (the true wrench)."""
         self._rng = rng
+        self._k = self._BLOCK
+        self._normals = np.zeros((0, 12))
         self._bias = np.zeros(6)
         self._filt = np.zeros(6) if initial is None else np.array(initial, dtype=float)
         self._held = self._quantise(self._filt.copy())
@@ -99,10 +101,22 @@ class SensorModel:
             w = np.where(self._res > 0, np.round(w / r) * r, w)
         return w
 
+    _BLOCK = 1024
+
+    def _draw(self) -> np.ndarray:
+        """Standard normals for (bias walk, noise), drawn in blocks (one draw per step is slow)."""
+        if self._k >= self._BLOCK:
+            self._normals = self._rng.standard_normal((self._BLOCK, 12))
+            self._k = 0
+        row = self._normals[self._k]
+        self._k += 1
+        return row
+
     def update(self, wrench_true: np.ndarray) -> None:
         """Advance one physics step with the true wrench (sensor frame)."""
-        self._bias += self._walk * self._rng.standard_normal(6)
-        noisy = wrench_true + self._bias + self._noise * self._rng.standard_normal(6)
+        z = self._draw()
+        self._bias += self._walk * z[:6]
+        noisy = wrench_true + self._bias + self._noise * z[6:]
         self._filt += self._alpha * (noisy - self._filt)
         self._since_sample += self.dt_s
         if self._since_sample >= self._sample_period - 1e-12:

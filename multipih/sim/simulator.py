@@ -320,9 +320,17 @@ class Sim:
                     f"(plan a trajectory: multipih.sim.motion)"
                 )
             return T
-        if not isinstance(command, PoseIncrement):
-            command = PoseIncrement(command)  # validates shape and finiteness
-        delta = command.delta_pbar
+        if isinstance(command, PoseIncrement):
+            delta = command.delta_pbar
+        else:
+            delta = command
+            if (
+                type(delta) is not np.ndarray
+                or delta.shape != (6,)
+                or delta.dtype != np.float64
+                or not math.isfinite(float(delta.sum()))
+            ):
+                delta = PoseIncrement(command).delta_pbar  # validates, with the full message
         dp = math.sqrt(delta[0] ** 2 + delta[1] ** 2 + delta[2] ** 2)
         dr = math.sqrt(delta[3] ** 2 + delta[4] ** 2 + delta[5] ** 2)
         if dp > cfg.max_step_m or dr > cfg.max_step_rad:
@@ -331,7 +339,11 @@ class Sim:
                 f"|Δr| <= {cfg.max_step_rad} "
                 f"rad per period, got {dp:.6f} m and {dr:.6f} rad"
             )
-        return self._T_cmd @ make_T(so3_exp(delta[3:]), delta[:3])
+        inc = np.empty((4, 4))
+        inc[:3, :3] = so3_exp(delta[3:])
+        inc[:3, 3] = delta[:3]
+        inc[3] = (0.0, 0.0, 0.0, 1.0)
+        return self._T_cmd @ inc
 
     def _cull(self) -> None:
         """Switch off ring boxes that no peg can reach during the coming control period."""
@@ -349,17 +361,20 @@ class Sim:
             travel = float(np.max(np.abs(ends - self._prev_ends))) / self._cull_interval
         self._prev_ends = ends
         self._cull_interval = self._cull_every
-        # how far the pegs may move before the next test: 4x their recent speed, plus the gap
-        # between the command and the flange (the servo closes it), over the interval
+        # how far the pegs may move before the next test: 4x their recent travel over the
+        # interval, plus twice the gap between the command and the flange (the servo closes
+        # it when a contact lets go) — the gap's translation counts only towards a box
         T_fl = np.eye(4)
         T_fl[:3, :3] = d.xmat[self._bid_flange].reshape(3, 3)
         T_fl[:3, 3] = d.xpos[self._bid_flange]
-        gap_T = inv_T(T_fl @ self.info.T_flange_pbar) @ self._T_cmd
+        T_world_pbar = T_fl @ self.info.T_flange_pbar
+        gap_T = inv_T(T_world_pbar) @ self._T_cmd
+        gap_hb = Thb[:3, :3].T @ (T_world_pbar[:3, :3] @ gap_T[:3, 3])
         lever = self.peg_set.peg_length_m + self.peg_set.peg_plate_radius_mm / 1000.0
-        gap = float(np.linalg.norm(gap_T[:3, 3])) + lever * float(
-            np.linalg.norm(so3_log(gap_T[:3, :3]))
-        )
-        margin = 4.0 * travel * self._cull_every + 2.0 * gap + 1e-5
+        rot_gap = lever * float(np.linalg.norm(so3_log(gap_T[:3, :3])))
+        base = 4.0 * travel * self._cull_every + 2.0 * rot_gap + 1e-5
+        margin_near = base + 2.0 * np.maximum(self._box_n_hb @ gap_hb, 0.0)
+        margin = base + 2.0 * float(np.linalg.norm(gap_hb))
         n = self.peg_set.n_pegs
         roots, tips = ends[:n], ends[n:]
         # boxes lie below the top face (z <= 0): clip each axis segment at z_c, the highest a
@@ -382,7 +397,7 @@ class Sim:
         tan_r = roots @ self._box_t_hb.T
         tan_t = tips @ self._box_t_hb.T
         reach_k = (
-            (sup >= self._box_o - margin)
+            (sup >= self._box_o - margin_near)
             & (inf <= self._box_o_far + margin)
             & (np.maximum(tan_r, tan_t) + r >= self._box_t_lo - margin)
             & (np.minimum(tan_r, tan_t) - r <= self._box_t_hi + margin)
