@@ -49,6 +49,27 @@ def main() -> None:
         print(f"estimate_tilt(100 samples, {loss}): median {us:.0f} us")
     us = _median_us(lambda: estimate_tilt(w, 0.4, geom, wedge=False), 500)
     print(f"estimate_tilt(100 samples, l1, planar): median {us:.0f} us")
+    # the experiment's window: 150 samples of a 10 N straight-down press in {p̄}
+    w150 = np.zeros((150, 6))
+    w150[:, 2] = 10.0
+    w150[:, 4] = predict_moment_y_pbar(0.0, 10.0, th, 0.4, geom)
+    w150[:, :3] += rng.normal(0, 0.05, (150, 3))
+    w150[:, 3:] += rng.normal(0, 0.0025, (150, 3))
+    bounds = (math.radians(15.0), math.radians(75.0))
+    us = _median_us(lambda: estimate_tilt(w150, 0.4, geom, theta_bounds_rad=bounds), 500)
+    print(f"estimate_tilt(150 samples, 10 N down, l1, as in the experiment): median {us:.0f} us")
+    us = _median_us(
+        lambda: estimate_tilt(
+            w150,
+            0.4,
+            geom,
+            theta_bounds_rad=bounds,
+            moment_bias_std_nm=5e-4,
+            diameter_tolerance_m=1e-5,
+        ),
+        500,
+    )
+    print(f"estimate_tilt(150 samples, with declared bias and tolerance): median {us:.0f} us")
     for loss in ("l1", "l2", "soft_l1"):
         us = _median_us(lambda loss=loss: estimate_friction(samples, geom, loss=loss), 200)
         print(f"estimate_friction(20 samples, {loss}): median {us:.0f} us")

@@ -43,7 +43,9 @@ def test_round_trip_keeps_everything(episode: Episode, tmp_path: Path) -> None:
     assert episode_files(tmp_path) == [path]
 
 
-def test_truncated_foreign_and_malformed_files_are_refused(episode: Episode, tmp_path: Path) -> None:
+def test_truncated_foreign_and_malformed_files_are_refused(
+    episode: Episode, tmp_path: Path
+) -> None:
     path = episode.save(tmp_path / "e.npz")
     cut = tmp_path / "cut.npz"
     cut.write_bytes(path.read_bytes()[: path.stat().st_size // 2])
@@ -55,7 +57,7 @@ def test_truncated_foreign_and_malformed_files_are_refused(episode: Episode, tmp
         Episode.load(foreign)
     other = tmp_path / "other.npz"
     np.savez(other, meta=np.array(json.dumps({"format": "something.else"})))
-    with pytest.raises(DataFormatError, match="expected format 'multipih.episode'"):
+    with pytest.raises(DataFormatError, match=r"expected format 'multipih\.episode'"):
         Episode.load(other)
     arrays = dict(episode.arrays)
     arrays["wrench_pbar"] = arrays["wrench_pbar"][:, :3]
@@ -63,7 +65,7 @@ def test_truncated_foreign_and_malformed_files_are_refused(episode: Episode, tmp
     np.savez(bad, meta=np.array(json.dumps(episode.meta)), **arrays)
     with pytest.raises(DataFormatError, match=r"array 'wrench_pbar': expected shape \(\d+, 6\)"):
         Episode.load(bad)
-    with pytest.raises(DataFormatError, match="expected an existing .npz file"):
+    with pytest.raises(DataFormatError, match=r"expected an existing \.npz file"):
         Episode.load(tmp_path / "missing.npz")
     with pytest.raises(DataFormatError, match="expected an episode file or a folder"):
         episode_files(tmp_path / "nowhere")

@@ -173,3 +173,41 @@ def test_samples_are_read_only_copies() -> None:
     assert s.f_x_pbar_N[0] == 1.0
     with pytest.raises(ValueError):
         s.f_x_pbar_N[0] = 3.0
+
+
+def test_declared_moment_bias_widens_the_reported_uncertainty() -> None:
+    rng = np.random.default_rng(7)
+    th = math.radians(40.0)
+    w = _window(rng, th, 0.4)
+    plain = estimate_tilt(w, 0.4, Q1, theta_bounds_rad=BOUNDS)
+    wide = estimate_tilt(w, 0.4, Q1, theta_bounds_rad=BOUNDS, moment_bias_std_nm=0.002)
+    assert wide.theta_rad == plain.theta_rad
+    assert wide.theta_std_rad > plain.theta_std_rad
+    # a 2 mN·m bias shifts θ̂ by about the added σ
+    biased = estimate_tilt(_window(rng, th, 0.4, bias_nm=0.002), 0.4, Q1, theta_bounds_rad=BOUNDS)
+    shift = abs(biased.theta_rad - plain.theta_rad)
+    added = math.sqrt(wide.theta_std_rad**2 - plain.theta_std_rad**2)
+    assert 0.5 * added < shift < 2.0 * added
+    with pytest.raises(EstimationError, match="moment_bias_std_nm"):
+        estimate_tilt(w, 0.4, Q1, moment_bias_std_nm=-1.0)
+
+
+def test_declared_geometry_tolerance_widens_the_reported_uncertainty() -> None:
+    rng = np.random.default_rng(8)
+    th = math.radians(30.0)
+    w = _window(rng, th, 0.4)
+    plain = estimate_tilt(w, 0.4, Q1, theta_bounds_rad=BOUNDS)
+    wide = estimate_tilt(w, 0.4, Q1, theta_bounds_rad=BOUNDS, diameter_tolerance_m=1e-5)
+    assert wide.theta_rad == plain.theta_rad
+    assert wide.theta_std_rad > plain.theta_std_rad
+    # a hole 0.01 mm wider than nominal moves θ̂ by a few of the added σ at most
+    wider = PegHoleGeometry.from_diameters(13.95e-3, 14.02e-3, 0.040)
+    f = wrench_pbar_from_p(-5.0, 5.0, th)
+    w2 = np.zeros((100, 6))
+    w2[:, 0], w2[:, 2] = f[0], f[1]
+    w2[:, 4] = predict_moment_y_pbar(f[0], f[1], th, 0.4, wider)
+    shift = abs(estimate_tilt(w2, 0.4, Q1, theta_bounds_rad=BOUNDS).theta_rad - th)
+    added = math.sqrt(wide.theta_std_rad**2 - plain.theta_std_rad**2)
+    assert 0.3 * added < shift < 4.0 * added
+    with pytest.raises(EstimationError, match="diameter_tolerance_m"):
+        estimate_tilt(w, 0.4, Q1, diameter_tolerance_m=float("nan"))

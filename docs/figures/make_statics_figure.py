@@ -1,6 +1,7 @@
-"""Draw docs/figures/statics.png: the equivalent plane and m_y(θ) for Q1.
+"""Draw docs/figures/statics.png (the equivalent plane and m_y(θ) for Q1) and
+docs/figures/statics_mujoco.png (the model against MuJoCo's measured moment).
 
-Run: python docs/figures/make_statics_figure.py
+Run: python docs/figures/make_statics_figure.py   (about a minute: short wrist-drive presses)
 """
 
 from __future__ import annotations
@@ -108,12 +109,78 @@ def _moment_curves(ax: plt.Axes) -> None:
     ax.legend(fontsize=7)
 
 
+def _mujoco_figure() -> None:
+    """Measured (noise-free) m_y of static and rocking presses vs the three models, Q1 and Q2."""
+    from dataclasses import asdict
+
+    from multipih.experiment.estimation import PressProtocol, geometry_of, press_trial
+    from multipih.geometry import load_set
+
+    fig, axes = plt.subplots(1, 3, figsize=(15, 4.6))
+    cases = [
+        ("Q1", 24, PressProtocol(rock_rate_rad_s=0.0), "Q1, static hold, 10 N down"),
+        ("Q1", 96, PressProtocol(), "Q1, rocking +0.1 rad/s, 10 N down"),
+        ("Q2", 96, PressProtocol(), "Q2, rocking +0.1 rad/s, 10 N down"),
+    ]
+    for ax, (name, nseg, proto, title) in zip(axes, cases, strict=True):
+        ps = load_set(name)
+        geom = geometry_of(ps)
+        lo, hi = (20.0, 60.0) if name == "Q1" else (24.0, 50.0)
+        meas, models = [], {"wedge": [], "planar": [], "frictionless": []}
+        ths = []
+        for deg in np.linspace(lo, hi, 9):
+            rec = press_trial(
+                {
+                    "id": "fig",
+                    "kind": "cal",
+                    "set": name,
+                    "friction": None,
+                    "noise": False,
+                    "drive": "wrist",
+                    "n_segments": nseg,
+                    "protocol": asdict(proto),
+                    "theta_rad": math.radians(deg),
+                    "seed": 0,
+                    "peg_diameter_mm": ps.peg_diameter_mm,
+                    "hole_diameter_mm": ps.hole_diameter_mm,
+                }
+            )
+            if "error" in rec:
+                continue
+            fx, fz = np.mean(rec["fx_h_true"]), np.mean(rec["fz_h_true"])
+            th = rec["plate_tilt_mean_rad"]
+            ths.append(math.degrees(th))
+            meas.append(np.mean(rec["my_true"]))
+            for key, mu, wedge in (
+                ("wedge", ps.friction, True),
+                ("planar", ps.friction, False),
+                ("frictionless", 0.0, True),
+            ):
+                models[key].append(float(predict_moment_y_pbar(fx, fz, th, mu, geom, wedge=wedge)))
+        y = np.array(meas)
+        ax.plot(ths, y, "ko", label="MuJoCo (noise-free)")
+        for key, style in (("wedge", "C0-"), ("planar", "C1--"), ("frictionless", "C2:")):
+            pred = np.array(models[key])
+            r2 = 1.0 - np.sum((y - pred) ** 2) / np.sum((y - y.mean()) ** 2)
+            ax.plot(ths, pred, style, label=f"{key} model, R² = {r2:.3f}")
+        ax.set_xlabel("plate tilt θ in the window [deg]")
+        ax.set_ylabel("m_y at O_p [N·m]")
+        ax.set_title(f"{title} ({nseg} ring boxes)", fontsize=9)
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(HERE / "statics_mujoco.png", dpi=120)
+    plt.close(fig)
+
+
 def main() -> None:
     fig, axes = plt.subplots(1, 2, figsize=(12, 5.2))
     _equivalent_plane(axes[0])
     _moment_curves(axes[1])
     fig.tight_layout()
     fig.savefig(HERE / "statics.png", dpi=120)
+    plt.close(fig)
+    _mujoco_figure()
 
 
 if __name__ == "__main__":

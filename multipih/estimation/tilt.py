@@ -33,7 +33,8 @@ class TiltEstimate:
 
     Attributes:
         theta_rad: θ̂ [rad] (check ``success``).
-        theta_std_rad: 1-σ uncertainty of θ̂ from the residual curvature [rad].
+        theta_std_rad: 1-σ uncertainty of θ̂ [rad]: from the residual curvature (white noise),
+            plus the share of a declared moment bias (``moment_bias_std_nm``).
         delta_d_m: Eq. 9, R − r cos θ̂: the tip centre lies this far inward of the hole axis [m].
         root_offset_m: x of O_p from the hole axis, l sin θ̂ − (R − r cos θ̂) [m]; the
             translation that centres the peg after rotating by −θ̂ about O_p is −root_offset_m.
@@ -69,6 +70,8 @@ def estimate_tilt(
     fit_moment_bias: bool = False,
     min_force_N: float = 0.5,
     f_scale_nm: float = 0.005,
+    moment_bias_std_nm: float = 0.0,
+    diameter_tolerance_m: float = 0.0,
 ) -> TiltEstimate:
     """θ̂ = argmin_θ Σ loss(m̂_y(μ, f_x, f_z, θ) − m_y,i) over a window (Eq. 8).
 
@@ -88,11 +91,26 @@ def estimate_tilt(
             whose press varies (e.g. two press levels), otherwise a bias cannot be told from θ.
         min_force_N: samples with |(f_x, f_z)| below this are refused as not in contact.
         f_scale_nm: residual scale of "soft_l1" [N·m].
+        moment_bias_std_nm: 1-σ of a constant moment offset the window may carry (the sensor's
+            bias drift since its tare) [N·m]; its effect on θ̂, σ_b/|mean ∂m̂/∂θ|, is added in
+            quadrature to ``theta_std_rad``. The residual alone sees white noise only, and a
+            bias moves θ̂ without raising the residual. Ignored with ``fit_moment_bias``.
+        diameter_tolerance_m: ± machining tolerance of d and D [m] (uniform, independent);
+            the θ̂ error it can cause, from the model's sensitivity to r and R, is added in
+            quadrature to ``theta_std_rad``. The estimate itself uses the nominal geometry.
 
     Raises:
         EstimationError: wrong shape, too few samples, NaN/inf, not in contact, bad bounds.
     """
     check_loss(loss)
+    if not (math.isfinite(moment_bias_std_nm) and moment_bias_std_nm >= 0.0):
+        raise EstimationError(
+            f"moment_bias_std_nm: expected a finite value >= 0 [N·m], got {moment_bias_std_nm!r}"
+        )
+    if not (math.isfinite(diameter_tolerance_m) and 0.0 <= diameter_tolerance_m):
+        raise EstimationError(
+            f"diameter_tolerance_m: expected a finite value >= 0 [m], got {diameter_tolerance_m!r}"
+        )
     w = as_wrench_window("wrench_window_pbar", wrench_window_pbar, MIN_TILT_SAMPLES)
     if not (math.isfinite(mu) and mu >= 0.0):
         raise EstimationError(f"mu: expected a friction coefficient >= 0, got {mu!r}")
@@ -147,7 +165,19 @@ def estimate_tilt(
     bias = -float(bias_arr[0])  # measured = model + bias
     r = r_hat[0]
     rms = float(np.sqrt(np.mean(r * r)))
-    std = _theta_std(theta_hat, r, fx, fz, mu_f, geometry, sg, wedge, fit_moment_bias, lo, hi)
+    std, slope = _theta_std(
+        theta_hat, r, fx, fz, mu_f, geometry, sg, wedge, fit_moment_bias, lo, hi
+    )
+    if moment_bias_std_nm > 0.0 and not fit_moment_bias:
+        std_bias = moment_bias_std_nm / slope if slope > 0.0 else math.inf
+        std = math.hypot(std, std_bias)
+    if diameter_tolerance_m > 0.0:
+        std = math.hypot(
+            std,
+            _geometry_std(
+                theta_hat, fx, fz, mu_f, geometry, sg, wedge, diameter_tolerance_m, slope
+            ),
+        )
 
     _, _, d1x, d1z, d2x, d2z = _kernel(np.array([theta_hat]), mu_f, geometry, sg, wedge)
     det = d1x * d2z - d2x * d1z
@@ -225,6 +255,37 @@ def _alternatives(grid: FloatArray, costs_l2: FloatArray, k_best: int, n: int) -
     return tuple(out)
 
 
+def _geometry_std(
+    theta: float,
+    fx: FloatArray,
+    fz: FloatArray,
+    mu: float,
+    geometry: PegHoleGeometry,
+    sense: float,
+    wedge: bool,
+    tolerance_m: float,
+    slope: float,
+) -> float:
+    """σ_θ from d and D uniform within ±tolerance: Σ (σ_g ∂m̄/∂g)² / (∂m̄/∂θ)², g = r, R."""
+    if slope <= 0.0:
+        return math.inf
+    th = np.array([theta])
+    a0, b0, *_ = _kernel(th, mu, geometry, sense, wedge)
+    m0 = float(np.mean(a0[0] * fx + b0[0] * fz))
+    sigma_radius = 0.5 * tolerance_m / math.sqrt(3.0)
+    h = 0.5 * tolerance_m
+    total = 0.0
+    for dr, dR in ((h, 0.0), (0.0, h)):
+        r, R = geometry.peg_radius_m + dr, geometry.hole_radius_m + dR
+        if R <= r:
+            return math.inf
+        g = PegHoleGeometry(r, R, geometry.peg_length_m)
+        a, b, *_ = _kernel(th, mu, g, sense, wedge)
+        dm = (float(np.mean(a[0] * fx + b[0] * fz)) - m0) / h
+        total += (sigma_radius * dm / slope) ** 2
+    return math.sqrt(total)
+
+
 def _theta_std(
     theta: float,
     r: FloatArray,
@@ -237,16 +298,17 @@ def _theta_std(
     fit_bias: bool,
     lo: float,
     hi: float,
-) -> float:
-    """Gauss–Newton σ_θ = σ_res / ||∂m̂/∂θ|| (with the bias column projected out)."""
+) -> tuple[float, float]:
+    """Gauss–Newton σ_θ = σ_res / ||∂m̂/∂θ|| (bias column projected out), and |mean ∂m̂/∂θ|."""
     h = 1e-5 * max(1.0, theta)
     t = np.clip(np.array([theta - h, theta + h]), lo, hi)
     a, b, *_ = _kernel(t, mu, geometry, sense, wedge)
     jac = ((a[1] - a[0]) * fx + (b[1] - b[0]) * fz) / (t[1] - t[0])
     dof = r.size - 1 - int(fit_bias)
+    slope = abs(float(jac.mean()))
     if fit_bias:
         jac = jac - jac.mean()
     norm2 = float(np.sum(jac * jac))
     if dof <= 0 or norm2 <= 0.0:
-        return float("inf")
-    return float(math.sqrt(float(np.sum(r * r)) / dof / norm2))
+        return float("inf"), slope
+    return float(math.sqrt(float(np.sum(r * r)) / dof / norm2)), slope

@@ -121,7 +121,8 @@ class Episode:
         p.parent.mkdir(parents=True, exist_ok=True)
         tmp = p.with_name(p.name + ".part")
         with tmp.open("wb") as fh:
-            np.savez_compressed(fh, meta=np.array(json.dumps(self.meta)), **self.arrays)
+            payload: dict[str, Any] = {"meta": np.array(json.dumps(self.meta)), **self.arrays}
+            np.savez_compressed(fh, **payload)
         tmp.replace(p)  # atomic: a reader never sees half a file
         return p
 
@@ -143,7 +144,8 @@ class Episode:
             raise DataFormatError(f"{p}: truncated or not an episode file ({exc})") from None
         if not isinstance(meta, dict) or meta.get("format") != FORMAT:
             raise DataFormatError(
-                f"{p}: expected format {FORMAT!r}, got {meta.get('format') if isinstance(meta, dict) else meta!r}"
+                f"{p}: expected format {FORMAT!r}, "
+                f"got {meta.get('format') if isinstance(meta, dict) else meta!r}"
             )
         if meta.get("version") != VERSION:
             raise DataFormatError(f"{p}: expected version {VERSION}, got {meta.get('version')!r}")
@@ -156,7 +158,11 @@ class Episode:
         if missing:
             raise DataFormatError(f"{source}: missing arrays {missing}")
         n = self.arrays["t_s"].shape[0]
-        dims = {"N": n, "nq": len(self.meta.get("joint_names", [])), "n_pegs": self.meta.get("n_pegs")}
+        dims = {
+            "N": n,
+            "nq": len(self.meta.get("joint_names", [])),
+            "n_pegs": self.meta.get("n_pegs"),
+        }
         for k, shape in ARRAYS.items():
             want = tuple(dims[s] if isinstance(s, str) else s for s in shape)
             got = self.arrays[k].shape
@@ -170,7 +176,9 @@ class Episode:
 class EpisodeRecorder:
     """Collects one episode step by step; ``finish(...)`` returns the :class:`Episode`."""
 
-    def __init__(self, sim: Sim, *, seed: int | None, controller: Any = None, record_contacts: bool = True) -> None:
+    def __init__(
+        self, sim: Sim, *, seed: int | None, controller: Any = None, record_contacts: bool = True
+    ) -> None:
         self.sim = sim
         self.seed = seed
         self.controller = controller
@@ -181,8 +189,14 @@ class EpisodeRecorder:
         self.events: list[dict[str, Any]] = []
         self._rows: dict[str, list[Any]] = {k: [] for k in ARRAYS}
         m = sim.model
-        self._plate_pose = [*m.body_pos[sim._bid_plate].tolist(), *m.body_quat[sim._bid_plate].tolist()]
-        self._holes_pose = [*m.body_pos[sim._bid_holes].tolist(), *m.body_quat[sim._bid_holes].tolist()]
+        self._plate_pose = [
+            *m.body_pos[sim._bid_plate].tolist(),
+            *m.body_quat[sim._bid_plate].tolist(),
+        ]
+        self._holes_pose = [
+            *m.body_pos[sim._bid_holes].tolist(),
+            *m.body_quat[sim._bid_holes].tolist(),
+        ]
 
     @staticmethod
     def _index(names: list[str], name: str) -> int:
@@ -245,7 +259,12 @@ class EpisodeRecorder:
         sim = self.sim
         n = len(self._rows["t_s"])
         arrays: dict[str, np.ndarray] = {}
-        dtypes = {"stage": np.int16, "substate": np.int16, "branch": np.int8, "contact_count": np.int32}
+        dtypes = {
+            "stage": np.int16,
+            "substate": np.int16,
+            "branch": np.int8,
+            "contact_count": np.int32,
+        }
         for k, shape in ARRAYS.items():
             rows = self._rows[k]
             if rows:
@@ -302,5 +321,12 @@ def episode_files(path: str | Path) -> list[Path]:
     raise DataFormatError(f"episodes: expected an episode file or a folder, got {str(p)!r}")
 
 
-__all__ = ["ARRAYS", "FORMAT", "VERSION", "Episode", "EpisodeRecorder", "episode_files", "git_revision"]
-
+__all__ = [
+    "ARRAYS",
+    "FORMAT",
+    "VERSION",
+    "Episode",
+    "EpisodeRecorder",
+    "episode_files",
+    "git_revision",
+]

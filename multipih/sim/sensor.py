@@ -86,14 +86,28 @@ class SensorModel:
         self.reset(np.random.default_rng(0))
 
     def reset(self, rng: np.random.Generator, initial: np.ndarray | None = None) -> None:
-        """Tare: bias to zero, filter state to ``initial`` (the true wrench)."""
+        """Start of an episode: bias zero (the sensor was tared in free space), filter state at
+        ``initial`` (the true wrench now)."""
         self._rng = rng
         self._k = self._BLOCK
         self._normals = np.zeros((0, 12))
         self._bias = np.zeros(6)
         self._filt = np.zeros(6) if initial is None else np.array(initial, dtype=float)
-        self._held = self._quantise(self._filt.copy())
+        self._offset = np.zeros(6)  # tared in free space before the episode: no offset
+        self._avg = self._filt.copy()
+        self._avg_alpha = 1.0 - math.exp(-self.dt_s / self.TARE_TAU_S)
+        self._held = self._quantise(self._filt - self._offset)
         self._since_sample = math.inf
+
+    TARE_TAU_S = 0.05
+
+    def tare(self) -> None:
+        """Zero the sensor: its average over the last ~0.1 s becomes its zero.
+
+        A real sensor's bias command averages a short window; taring on one sample would
+        freeze that sample's noise into every later reading. Hold still while it averages.
+        """
+        self._offset = self._avg.copy()
 
     def _quantise(self, w: np.ndarray) -> np.ndarray:
         if self._has_res:
@@ -118,13 +132,15 @@ class SensorModel:
         self._bias += self._walk * z[:6]
         noisy = wrench_true + self._bias + self._noise * z[6:]
         self._filt += self._alpha * (noisy - self._filt)
+        self._avg += self._avg_alpha * (noisy - self._avg)
         self._since_sample += self.dt_s
         if self._since_sample >= self._sample_period - 1e-12:
             self._since_sample = 0.0
             if self.config.dropout_prob > 0 and self._rng.random() < self.config.dropout_prob:
                 self._held = np.full(6, np.nan)
             else:
-                self._held = self._quantise(np.clip(self._filt, -self._range, self._range))
+                w = np.clip(self._filt - self._offset, -self._range, self._range)
+                self._held = self._quantise(w)
 
     @property
     def reading(self) -> np.ndarray:

@@ -322,6 +322,8 @@ class Sim:
             return T
         if isinstance(command, PoseIncrement):
             delta = command.delta_pbar
+            if command.tare:
+                self.sensor.tare()
         else:
             delta = command
             if (

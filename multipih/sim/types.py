@@ -33,12 +33,17 @@ class PoseIncrement:
 
     ``delta_pbar`` = (Δx, Δy, Δz [m], Δα, Δβ, Δγ [rad]) in the current commanded nominal peg
     frame {p̄}; the rotation is about {p̄}'s axes through O_p̄ (a rotation vector).
+    ``tare=True`` also zeroes the F/T sensor before the period, as a cell does in free space
+    (e.g. UR's ``zero_ftsensor()``): whatever it reads then becomes its zero.
     """
 
     delta_pbar: np.ndarray
+    tare: bool = False
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "delta_pbar", _vec6_command("delta_pbar", self.delta_pbar))
+        if not isinstance(self.tare, bool):
+            raise CommandError(f"tare: expected a bool, got {self.tare!r}")
 
     @classmethod
     def zero(cls) -> PoseIncrement:

@@ -1,0 +1,415 @@
+"""The episode viewer: a viser app over one episode file or a folder of them.
+
+The server holds the state (one shared timeline for every connected browser); each slider move
+runs forward kinematics once and sends one batch of pose and arrow updates.
+"""
+
+from __future__ import annotations
+
+import threading
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from multipih.exceptions import DataFormatError
+from multipih.experiment.episode import Episode, episode_files
+from multipih.viewer import timeline as tl
+from multipih.viewer.draw import SceneNodes, camera_for, episode_frame
+from multipih.viewer.scene import SceneModel
+from multipih.viewer.server import DEFAULT_HOST, DEFAULT_PORT, start_server, url_of
+
+SPEEDS = ("0.1x", "0.25x", "0.5x", "1x", "2x", "5x", "10x")
+PLAY_RATE_HZ = 30.0
+
+
+@dataclass(frozen=True)
+class EpisodeEntry:
+    """An episode file the picker lists: its path and label (with the outcome)."""
+
+    path: Path
+    label: str
+
+
+def find_episodes(path: str | Path) -> tuple[list[EpisodeEntry], list[str]]:
+    """The readable episodes at ``path`` (a file or a folder) and a message per unreadable one.
+
+    Raises:
+        DataFormatError: the path does not exist, the folder has no ``.npz`` files, or none is
+            a readable episode.
+    """
+    p = Path(path)
+    files = episode_files(p)
+    if not files:
+        raise DataFormatError(f"episodes: no episode files (*.npz) in folder {str(p)!r}")
+    root = p if p.is_dir() else None
+    entries, bad = [], []
+    labels: set[str] = set()
+    for f in files:
+        try:
+            meta = tl.read_meta(f)
+        except DataFormatError as exc:
+            bad.append(str(exc))
+            continue
+        label = tl.episode_label(f, meta, root)
+        while label in labels:  # dropdown values must be unique
+            label += " "
+        labels.add(label)
+        entries.append(EpisodeEntry(f, label))
+    if not entries:
+        raise DataFormatError(
+            bad[0]
+            if len(bad) == 1
+            else f"episodes: none of the {len(files)} .npz files in {str(p)!r} is readable "
+            f"({bad[0]})"
+        )
+    return entries, bad
+
+
+def scene_model_of(ep: Episode) -> SceneModel:
+    """The :class:`SceneModel` of an episode."""
+    meta = ep.meta
+    q = ep["q"]
+    joints = list(meta.get("joint_names") or [])
+    if q.ndim != 2 or q.shape[1] != len(joints):
+        raise DataFormatError(
+            f"episode: q has shape {q.shape}, expected (N, {len(joints)}) for joint_names"
+        )
+    return SceneModel(meta["mjcf"], joints, meta.get("peg_plate_pose"), meta.get("hole_plate_pose"))
+
+
+class EpisodeViewer:
+    """A viser server that replays episodes.
+
+    Args:
+        path: an episode file or a folder of them.
+        host: interface to bind (loopback by default; pass another explicitly to share).
+        port: TCP port (0 = any free port).
+
+    Raises:
+        DataFormatError: no readable episode at ``path``, or the first one is malformed.
+        ViewerError: the port is taken or the host cannot be bound.
+    """
+
+    def __init__(
+        self, path: str | Path, *, host: str = DEFAULT_HOST, port: int = DEFAULT_PORT
+    ) -> None:
+        self.entries, self.unreadable = find_episodes(path)
+        self.episode = Episode.load(self.entries[0].path)  # fail before the server starts
+        self.server = start_server(host, port, label="multipih view")
+        self._lock = threading.RLock()
+        self.frame = -1
+        self.index = -1
+        self.playing = False
+        self.client_events = 0  # GUI events that came from a browser (for tests)
+        self.last_update_s = 0.0
+        self.nodes: SceneNodes | None = None
+        self._camera: tuple[np.ndarray, np.ndarray] | None = None
+        self._model_key = ""
+        self._plots: list[Any] = []
+        self._changes = np.zeros(0, dtype=int)
+        self._events = np.zeros(0, dtype=int)
+        self._build_gui()
+        self._set_episode(0, self.episode)
+        self._stop = threading.Event()
+        self._player = threading.Thread(
+            target=self._play_loop, name="multipih-view-play", daemon=True
+        )
+        self._player.start()
+
+        @self.server.on_client_connect
+        def _(client: Any) -> None:
+            cam = self._camera
+            if cam is not None:
+                client.camera.position = cam[0]
+                client.camera.look_at = cam[1]
+
+    @property
+    def url(self) -> str:
+        return url_of(self.server)
+
+    # --- GUI ---------------------------------------------------------------------------
+
+    def _build_gui(self) -> None:
+        gui = self.server.gui
+        with gui.add_folder("Episode"):
+            self.picker: Any = gui.add_dropdown(
+                "Episode", [e.label for e in self.entries], initial_value=self.entries[0].label
+            )
+            self.readout: Any = gui.add_markdown("")
+        with gui.add_folder("Timeline"):
+            self.slider: Any = gui.add_slider("Frame", min=0, max=1, step=1, initial_value=0)
+            self.play_button: Any = gui.add_button("Play", hint="play / pause the episode")
+            self.speed: Any = gui.add_dropdown("Speed", SPEEDS, initial_value="1x")
+            self.prev_button: Any = gui.add_button("Previous stage change / event")
+            self.next_button: Any = gui.add_button("Next stage change / event")
+        with gui.add_folder("Display", expand_by_default=False):
+            self.show_arm: Any = gui.add_checkbox("Arm", initial_value=True)
+            self.show_wrench: Any = gui.add_checkbox(
+                "Wrist wrench (red force, violet moment)", initial_value=True
+            )
+            self.show_contacts: Any = gui.add_checkbox("Contact forces (blue)", initial_value=True)
+            self.xray: Any = gui.add_checkbox("See-through tool", initial_value=True)
+            self.force_scale: Any = gui.add_slider(
+                "Wrench arrows [mm/N]", min=0.5, max=20.0, step=0.5, initial_value=8.0
+            )
+            self.contact_scale: Any = gui.add_slider(
+                "Contact arrows [mm/N]", min=1.0, max=100.0, step=1.0, initial_value=20.0
+            )
+        self.plot_folder: Any = gui.add_folder("Plots")
+        with gui.add_folder("Config and outcome", expand_by_default=False):
+            self.summary: Any = gui.add_markdown("")
+
+        @self.slider.on_update
+        def _(event: Any) -> None:
+            if event.client is not None:
+                self.client_events += 1
+            self.show_frame(int(self.slider.value))
+
+        @self.play_button.on_click
+        def _(event: Any) -> None:
+            if event.client is not None:
+                self.client_events += 1
+            self.set_playing(not self.playing)
+
+        @self.next_button.on_click
+        def _(event: Any) -> None:
+            if event.client is not None:
+                self.client_events += 1
+            self.slider.value = tl.next_change(
+                self._changes, self.frame, self.episode.n_steps, self._events
+            )
+
+        @self.prev_button.on_click
+        def _(event: Any) -> None:
+            if event.client is not None:
+                self.client_events += 1
+            self.slider.value = tl.prev_change(self._changes, self.frame, self._events)
+
+        @self.picker.on_update
+        def _(event: Any) -> None:
+            if event.client is not None:
+                self.client_events += 1
+            labels = [e.label for e in self.entries]
+            i = labels.index(self.picker.value)
+            if i != self.index:
+                self.select(i)
+
+        @self.show_arm.on_update
+        def _(_: Any) -> None:
+            if self.nodes is not None:
+                self.nodes.set_arm_visible(bool(self.show_arm.value))
+
+        @self.show_wrench.on_update
+        def _(_: Any) -> None:
+            self._redraw_with(show_wrench=bool(self.show_wrench.value))
+
+        @self.show_contacts.on_update
+        def _(_: Any) -> None:
+            self._redraw_with(show_contacts=bool(self.show_contacts.value))
+
+        @self.force_scale.on_update
+        def _(_: Any) -> None:
+            self._redraw_with(force_scale_m_per_n=float(self.force_scale.value) * 1e-3)
+
+        @self.contact_scale.on_update
+        def _(_: Any) -> None:
+            self._redraw_with(contact_scale_m_per_n=float(self.contact_scale.value) * 1e-3)
+
+        @self.xray.on_update
+        def _(_: Any) -> None:
+            if self.nodes is not None:
+                self.nodes.set_xray(bool(self.xray.value))
+
+    def _redraw_with(self, **attrs: Any) -> None:
+        with self._lock:
+            if self.nodes is None:
+                return
+            for name, value in attrs.items():
+                setattr(self.nodes, name, value)
+            k = max(self.frame, 0)
+            self.frame = -1
+            self.show_frame(k)
+
+    # --- episodes ----------------------------------------------------------------------
+
+    def select(self, index: int) -> None:
+        """Show episode ``index`` of :attr:`entries` (a bad file: a notification, no change)."""
+        with self._lock:
+            entry = self.entries[index]
+            try:
+                ep = Episode.load(entry.path)
+                self._set_episode(index, ep)
+            except DataFormatError as exc:
+                self.server.add_notification(
+                    "Cannot show this episode", str(exc), color="red", auto_close_seconds=8.0
+                )
+
+    def _set_episode(self, index: int, ep: Episode) -> None:
+        key = (
+            ep.meta["mjcf"]
+            + repr(ep.meta.get("peg_plate_pose"))
+            + repr(ep.meta.get("hole_plate_pose"))
+            + repr(ep.meta.get("joint_names"))
+        )
+        with self._lock:
+            self.set_playing(False)
+            if self.nodes is None or key != self._model_key:
+                model = scene_model_of(ep)
+                if self.nodes is not None:
+                    old = self.nodes
+                    self.nodes = None
+                    old.remove()
+                self.nodes = SceneNodes(
+                    self.server,
+                    model,
+                    force_scale_m_per_n=float(self.force_scale.value) * 1e-3,
+                    contact_scale_m_per_n=float(self.contact_scale.value) * 1e-3,
+                    xray=bool(self.xray.value),
+                )
+                self.nodes.show_wrench = bool(self.show_wrench.value)
+                self.nodes.show_contacts = bool(self.show_contacts.value)
+                self.nodes.set_arm_visible(bool(self.show_arm.value))
+                self._model_key = key
+                if ep.n_steps:
+                    pos, look = camera_for(model, ep["q"][0])
+                    self.server.initial_camera.position = pos
+                    self.server.initial_camera.look_at = look
+                    self._camera = (pos, look)
+            self.episode = ep
+            self.index = index
+            if self.picker.value != self.entries[index].label:
+                self.picker.value = self.entries[index].label
+            self._changes = tl.stage_changes(ep["stage"])
+            self._events = tl.event_indices(ep.meta, ep["t_s"])
+            self._stage_names = list(ep.meta.get("stage_names") or [])
+            self._substate_names = list(ep.meta.get("substate_names") or [])
+            self._theta_truth = tl.true_tilt_rad(ep.meta)
+            self._theta_marks = tl.tilt_estimates(ep.meta)
+            n = ep.n_steps
+            self.slider.max = max(n - 1, 1)
+            self.slider.disabled = n < 2
+            self.summary.content = tl.summary_markdown(ep.meta, n)
+            self._rebuild_plots(ep)
+            self.frame = -1
+            if self.slider.value != 0:
+                self.slider.value = 0  # calls show_frame(0)
+            else:
+                self.show_frame(0)
+
+    def _rebuild_plots(self, ep: Episode) -> None:
+        from viser import uplot
+
+        for h in self._plots:
+            h.remove()
+        self._plots = []
+        with self.plot_folder:
+            for pd in tl.plots(ep):
+                series: list[Any] = [uplot.Series(label="t [s]")]
+                for i, name in enumerate(pd.series):
+                    series.append(
+                        uplot.Series(label=name, stroke=tl.COLORS[i % len(tl.COLORS)], width=1.5)
+                    )
+                data = (pd.t_s, *pd.series.values())
+                self._plots.append(
+                    self.server.gui.add_uplot(
+                        data=data,
+                        series=tuple(series),
+                        title=pd.title,
+                        scales={
+                            "x": uplot.Scale(time=False, auto=True),
+                            "y": uplot.Scale(auto=False, range=tl.y_range(pd)),
+                        },
+                        legend=uplot.Legend(show=True),
+                        aspect=2.0,
+                    )
+                )
+
+    # --- timeline ----------------------------------------------------------------------
+
+    def show_frame(self, k: int) -> float:
+        """Draw frame ``k`` of the current episode; returns the server-side time it took [s]."""
+        t0 = time.perf_counter()
+        with self._lock:
+            ep = self.episode
+            k = int(np.clip(k, 0, ep.n_steps - 1)) if ep.n_steps else 0
+            if k == self.frame or self.nodes is None or ep.n_steps == 0:
+                return 0.0
+            self.frame = k
+            self.nodes.update(episode_frame(ep, k))
+            self.readout.content = self._readout(ep, k)
+        self.last_update_s = time.perf_counter() - t0
+        return self.last_update_s
+
+    def _readout(self, ep: Episode, k: int) -> str:
+        t = float(ep["t_s"][k])
+        si, ui = int(ep["stage"][k]), int(ep["substate"][k])
+        stage = self._stage_names[si] if 0 <= si < len(self._stage_names) else str(si)
+        sub = self._substate_names[ui] if 0 <= ui < len(self._substate_names) else str(ui)
+        f = ep["wrench_pbar"][k]
+        depth = ep["gt_depth_m"][k] * 1e3
+        s_p = float(ep["s_p"][k])
+        branch = {-1: "none", 0: "impedance", 1: "GMR"}.get(
+            int(ep["branch"][k]), str(int(ep["branch"][k]))
+        )
+        est = [th for t_e, th in self._theta_marks if t_e <= t]
+        theta = f"θ̂ {np.degrees(est[-1]):.3f}° / " if est else ""
+        return (
+            f"**t = {t:.3f} s** (frame {k} of {ep.n_steps - 1}) · "
+            f"stage **{stage or '—'}** / {sub or '—'}  \n"
+            f"F = ({f[0]:.2f}, {f[1]:.2f}, {f[2]:.2f}) N · "
+            f"M = ({f[3]:.3f}, {f[4]:.3f}, {f[5]:.3f}) N·m  \n"
+            f"depth {depth.min():.2f} to {depth.max():.2f} mm · "
+            f"contacts {int(ep['contact_count'][k])} · "
+            f"s_p {'—' if not np.isfinite(s_p) else f'{s_p:.3f}'} · branch {branch}  \n"
+            f"{theta}θ {np.degrees(self._theta_truth):.3f}° (truth)"
+        )
+
+    def set_playing(self, playing: bool) -> None:
+        """Start or pause the playback."""
+        self.playing = bool(playing)
+        self.play_button.label = "Pause" if self.playing else "Play"
+        if self.playing and self.frame >= self.episode.n_steps - 1:
+            self.slider.value = 0
+        self._play_t0 = time.perf_counter()
+        self._play_k0 = max(self.frame, 0)
+
+    def _play_loop(self) -> None:
+        period = 1.0 / PLAY_RATE_HZ
+        while not self._stop.wait(period):
+            if not self.playing:
+                continue
+            with self._lock:
+                ep = self.episode
+                if ep.n_steps < 2:
+                    self.set_playing(False)
+                    continue
+                speed = float(str(self.speed.value).rstrip("x"))
+                t_s = ep["t_s"]
+                t_now = float(t_s[self._play_k0]) + speed * (time.perf_counter() - self._play_t0)
+                k = int(np.searchsorted(t_s, t_now))
+                if k >= ep.n_steps - 1:
+                    k = ep.n_steps - 1
+                    self.slider.value = k
+                    self.set_playing(False)
+                    continue
+                self.slider.value = k
+
+    def serve_forever(self) -> None:
+        """Block until Ctrl-C."""
+        try:
+            while True:
+                time.sleep(1.0)
+        except KeyboardInterrupt:
+            pass
+
+    def close(self) -> None:
+        """Stop the playback thread and the server."""
+        self._stop.set()
+        self._player.join(timeout=2.0)
+        self.server.stop()
+
+
+__all__ = ["EpisodeEntry", "EpisodeViewer", "find_episodes", "scene_model_of"]
