@@ -2,5 +2,22 @@
 
 from multipih.control.admittance import AdmittanceConfig, AdmittanceController
 from multipih.control.base import Controller
+from multipih.control.contact_adjustment import (
+    ContactAdjustmentConfig,
+    ContactAdjustmentController,
+    Phase,
+)
+from multipih.control.insertion import METHODS, InsertionConfig, InsertionController, InsertionLog
 
-__all__ = ["AdmittanceConfig", "AdmittanceController", "Controller"]
+__all__ = [
+    "METHODS",
+    "AdmittanceConfig",
+    "AdmittanceController",
+    "ContactAdjustmentConfig",
+    "ContactAdjustmentController",
+    "Controller",
+    "InsertionConfig",
+    "InsertionController",
+    "InsertionLog",
+    "Phase",
+]

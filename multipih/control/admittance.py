@@ -2,14 +2,24 @@
 
 The virtual dynamics, per axis i of (x, y, z, α, β, γ):
 
-    M_i a_i + D_i v_i + K_i x_i = e_i,     e = w - w_des
+    M_i a_i + D_i v_i + K_i x_i = e_i,     e = clip(w - w_des, ±max_wrench_error)
 
 where ``w`` is the F/T reading (the environment's push on the pegs) and ``w_des`` the wanted
 reading: pressing down with 5 N means ``w_des = (0, 0, +5, 0, 0, 0)``. Moving along the error
 nulls it: too little push from the environment (e < 0) moves the pegs towards it. ``x`` is the
-offset from the pose at reset, in the commanded frame; the command is the increment ``v Δt``.
-Integration is semi-implicit Euler (velocity first), exact for the closed-form check in the tests
-to O(Δt).
+offset from the pose at reset, in the commanded frame; the command is the increment ``v Δt``
+(rotations about {p̄}'s axes through O_p̄; a controller that wants another pivot maps the
+velocity itself, see :mod:`multipih.control.contact_adjustment`).
+
+Integration is semi-implicit Euler (velocity first, then position with the new velocity):
+
+    v⁺ = v + Δt (e − D v − K x) / M,    x⁺ = x + Δt v⁺.
+
+Per axis it is stable exactly when ``0 < (D/M) Δt < 2`` and ``(K/M) Δt² < 4 − 2 (D/M) Δt``
+(Jury's test on its 2×2 update matrix, whose determinant is 1 − (D/M) Δt);
+:meth:`AdmittanceConfig.check_stable` refuses anything outside with a margin. In contact the
+environment's stiffness adds to K — a stiff contact needs a large D (force tracking: K = 0,
+v ≈ e / D; the loop gain k_env Δt / D must stay below 1).
 """
 
 from __future__ import annotations
@@ -24,10 +34,17 @@ from multipih.control.base import Controller
 from multipih.exceptions import ConfigError
 from multipih.sim.types import Observation, PoseIncrement
 
+#: stability margin of :meth:`AdmittanceConfig.check_stable` (fraction of the exact bounds)
+STABILITY_MARGIN = 0.9
+
 
 @dataclass(frozen=True)
 class AdmittanceConfig:
     """Per-axis admittance parameters (a scalar is broadcast to all six axes).
+
+    Every gain goes through one path: a scalar or a 6-sequence becomes a read-only 6-vector.
+    The defaults are seed 004's K = diag(1000, 1000, 1000, 20, 20, 20),
+    M = diag(3, 3, 3, 0.04, 0.04, 0.04), ζ = 2.8.
 
     Attributes:
         mass: virtual inertia M [kg, kg·m²].
@@ -88,21 +105,38 @@ class AdmittanceConfig:
         wd.setflags(write=False)
         object.__setattr__(self, "wrench_des", wd)
         object.__setattr__(self, "damping_ratio", float(self.damping_ratio))
+        object.__setattr__(self, "dt_s", float(self.dt_s))
 
     def natural_frequency(self) -> np.ndarray:
         """ω_n = √(K/M) per axis [rad/s]."""
         return np.sqrt(np.asarray(self.stiffness) / np.asarray(self.mass))
 
-    def check_stable(self) -> None:
-        """Refuse parameters the discrete integrator cannot run stably at dt_s."""
+    def effective_damping_ratio(self) -> np.ndarray:
+        """ζ = D / (2√(MK)) per axis (inf where K = 0)."""
         M, K, D = (np.asarray(x) for x in (self.mass, self.stiffness, self.damping))
-        wn_dt = np.sqrt(K / M) * self.dt_s
-        d_dt = D / M * self.dt_s
-        if np.any(wn_dt > 1.0) or np.any(d_dt > 1.5):
+        with np.errstate(divide="ignore"):
+            return np.where(K > 0, D / (2.0 * np.sqrt(M * np.maximum(K, 1e-300))), np.inf)
+
+    def check_stable(self) -> None:
+        """Refuse parameters the semi-implicit Euler update cannot run stably at ``dt_s``.
+
+        Exact per-axis bounds (module docstring) with a margin of ``STABILITY_MARGIN``:
+        (D/M)Δt < 2·margin and (K/M)Δt² < (4 − 2(D/M)Δt)·margin.
+
+        Raises:
+            ConfigError: naming the axes, the bounds and the values.
+        """
+        M, K, D = (np.asarray(x) for x in (self.mass, self.stiffness, self.damping))
+        c_dt = D / M * self.dt_s
+        w2_dt2 = K / M * self.dt_s**2
+        bad = (c_dt >= 2.0 * STABILITY_MARGIN) | (w2_dt2 >= (4.0 - 2.0 * c_dt) * STABILITY_MARGIN)
+        if np.any(bad):
+            axes = [a for a, b in zip(("x", "y", "z", "α", "β", "γ"), bad, strict=True) if b]
             raise ConfigError(
-                "admittance: expected √(K/M)·dt <= 1 and D/M·dt <= 1.5 for a stable discrete "
-                f"update at dt = {self.dt_s} s, got {wn_dt.round(3).tolist()} and "
-                f"{d_dt.round(3).tolist()}"
+                f"admittance: expected (D/M)·dt < {2 * STABILITY_MARGIN:.2f} and "
+                f"(K/M)·dt² < {STABILITY_MARGIN:.2f}·(4 − 2·(D/M)·dt) for a stable discrete "
+                f"update at dt = {self.dt_s} s; axes {axes} got (D/M)·dt = "
+                f"{c_dt.round(4).tolist()} and (K/M)·dt² = {w2_dt2.round(4).tolist()}"
             )
 
 
@@ -111,6 +145,10 @@ class AdmittanceController(Controller):
 
     def __init__(self, config: AdmittanceConfig | None = None) -> None:
         self.config = config or AdmittanceConfig()
+        if not isinstance(self.config, AdmittanceConfig):
+            raise ConfigError(
+                f"config: expected AdmittanceConfig, got {type(self.config).__name__}"
+            )
         self.config.check_stable()
         c = self.config
         self._M = np.asarray(c.mass, dtype=float)
@@ -122,19 +160,35 @@ class AdmittanceController(Controller):
         self.x = np.zeros(6)
         self.v = np.zeros(6)
 
-    def reset(self, obs: Observation) -> None:
+    def reset(self, obs: Observation | None = None) -> None:
+        """Zero the virtual state (the pose now is the spring's rest pose); keeps wrench_des."""
         self.x = np.zeros(6)
         self.v = np.zeros(6)
 
     def set_wrench_des(self, wrench_des: np.ndarray) -> None:
+        """Change the wanted reading [N, N·m] (a scalar or 6 values)."""
         self.wrench_des = as_vector("wrench_des", wrench_des, 6).copy()
 
+    def set_velocity(self, v: np.ndarray) -> None:
+        """Start the virtual dynamics from this velocity (bumpless switch from another law)."""
+        self.v = np.clip(as_vector("v", v, 6), -self._vmax, self._vmax)
+
     def velocity(self, wrench: np.ndarray) -> np.ndarray:
-        """Advance the virtual dynamics with a reading; returns the new velocity (a copy)."""
+        """Advance the virtual dynamics one period with a reading; returns the new velocity.
+
+        Args:
+            wrench: the reading (f_x, f_y, f_z [N], m_x, m_y, m_z [N·m]), shape (6,).
+
+        Returns:
+            the velocity (v [m/s], ω [rad/s]) after the update (a copy).
+        """
+        w = np.asarray(wrench, dtype=float)
+        if w.shape != (6,):
+            raise ConfigError(f"wrench: expected shape (6,), got {w.shape}")
+        if not math.isfinite(float(w.sum())):
+            raise ConfigError(f"wrench: expected finite values, got {w.tolist()}")
         dt = self.config.dt_s
-        e = np.clip(wrench - self.wrench_des, -self._emax, self._emax)
-        if not math.isfinite(float(e.sum())):
-            raise ConfigError("admittance: the wrench reading is not finite")
+        e = np.clip(w - self.wrench_des, -self._emax, self._emax)
         a = (e - self._D * self.v - self._K * self.x) / self._M
         self.v = np.clip(self.v + dt * a, -self._vmax, self._vmax)
         self.x = self.x + dt * self.v

@@ -94,20 +94,22 @@ class SensorModel:
         self._bias = np.zeros(6)
         self._filt = np.zeros(6) if initial is None else np.array(initial, dtype=float)
         self._offset = np.zeros(6)  # tared in free space before the episode: no offset
-        self._avg = self._filt.copy()
-        self._avg_alpha = 1.0 - math.exp(-self.dt_s / self.TARE_TAU_S)
+        self._hist = np.zeros((max(1, round(self.TARE_WINDOW_S / self.dt_s)), 6))
+        self._n_hist = 0
         self._held = self._quantise(self._filt - self._offset)
         self._since_sample = math.inf
 
-    TARE_TAU_S = 0.05
+    TARE_WINDOW_S = 0.25
 
     def tare(self) -> None:
-        """Zero the sensor: its average over the last ~0.1 s becomes its zero.
+        """Zero the sensor: its mean over the last 0.25 s becomes its zero.
 
         A real sensor's bias command averages a short window; taring on one sample would
-        freeze that sample's noise into every later reading. Hold still while it averages.
+        freeze that sample's noise into every later reading. Hold still, out of contact, for
+        the whole window before asking.
         """
-        self._offset = self._avg.copy()
+        n = min(self._n_hist, len(self._hist))
+        self._offset = self._hist[:n].mean(axis=0) if n else self._filt.copy()
 
     def _quantise(self, w: np.ndarray) -> np.ndarray:
         if self._has_res:
@@ -132,7 +134,8 @@ class SensorModel:
         self._bias += self._walk * z[:6]
         noisy = wrench_true + self._bias + self._noise * z[6:]
         self._filt += self._alpha * (noisy - self._filt)
-        self._avg += self._avg_alpha * (noisy - self._avg)
+        self._hist[self._n_hist % len(self._hist)] = noisy
+        self._n_hist += 1
         self._since_sample += self.dt_s
         if self._since_sample >= self._sample_period - 1e-12:
             self._since_sample = 0.0

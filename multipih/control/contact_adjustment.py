@@ -1,0 +1,523 @@
+"""Stage 1: passive contact adjustment to the symmetric constrained state.
+
+The controller sees only the F/T reading, its own pose and the CAD hole frame. Phases
+(:class:`Phase`):
+
+1. **approach** along the nominal hole axis (−Z of the CAD hole frame {h}) until |f| passes
+   ``contact_force_n``;
+2. **seat**: admittance on every axis but the tilt (rotation about Y_p̄, stage 2's unknown is
+   held), a vertical press only (f_x wanted 0), the yaw held; it ends when the roll moment about
+   the pivot has stayed small (both hull pegs carry load). With one peg loaded, m_z is friction
+   and an outward press would swing the plate about that peg, so neither is used yet;
+3. **align**: the outward press grows to ``press_out_n``; admittance along the error of
+   f_y, m_x, m_z (wanted 0) and of the press. The outward press loads the outward rims (N1):
+   only N1 on both pegs fixes the yaw to first order (on the bottom-rim seats N2 alone the yaw
+   is free to first order, docs/stage1.md). If the plate climbs (the outward press starts to lift
+   the pegs onto the outward rims, SIMNOTES' "slid off") the press is halved and frozen;
+4. **probe**: when the residuals are small and the commanded motion has been at rest for
+   ``hold_s``, each out-of-plane axis in turn gets a small wrench offset (+, then −). In the
+   constrained state the contacts block the motion; a friction-held wrong state (a peg hanging
+   on one rim, a yaw held by a wedge) moves. The probe passes when the motion stays below
+   ``probe_max_fraction`` of what the offset would cause in free space;
+5. **reached**: declared after a full probe cycle passes with the residuals still small; the
+   press is held. A failed cycle returns to align.
+
+**Pivot.** The out-of-plane rotations turn about a point fixed on the peg plate: by default the
+nominal hole frame's origin O_h (the hull holes' midpoint on the top face), taken in {p̄} at
+contact. The contacts sit there (within the hole offset and the tip's seat), so a rotation about
+it does not drag the tips sideways, and the moment the admittance acts on is the contact moment
+about that point, m_c = m − c × f. About O_p̄ (the peg roots, l above the tips and l·sin θ
+aside) a rotation by α slides the tips by ~l·α and f_y leaks into m_x. ``pivot="roots"`` keeps
+O_p̄ for comparison.
+
+Nothing from the simulator's truth is used; the declaration is the controller's own claim, which
+stage1's experiment scores against the truth.
+"""
+
+from __future__ import annotations
+
+import enum
+import math
+from dataclasses import asdict, dataclass
+
+import numpy as np
+
+from multipih._validate import check_nonneg, check_positive, check_range
+from multipih.control.admittance import AdmittanceConfig, AdmittanceController
+from multipih.control.base import Controller
+from multipih.exceptions import ConfigError
+from multipih.geometry.transforms import inv_T, so3_exp
+from multipih.sim.types import Observation, PoseIncrement
+
+PIVOTS = ("hole", "roots")
+
+
+class Phase(enum.Enum):
+    """Where the controller is."""
+
+    APPROACH = "approach"  # moving down the nominal hole axis
+    SEAT = "seat"  # vertical press; nulling f_y and m_x (yaw held)
+    ALIGN = "align"  # outward press ramped in; nulling f_y, m_x and m_z
+    PROBE = "probe"  # probing each out-of-plane axis with a small wrench offset
+    REACHED = "reached"  # declared; holding the press
+
+
+#: out-of-plane axes probed, in order: rotation about X_p̄, about Z_p̄, translation along Y_p̄
+PROBE_AXES = (3, 5, 1)
+
+
+@dataclass(frozen=True)
+class ContactAdjustmentConfig:
+    """Parameters of the stage-1 contact adjustment.
+
+    The press is what the robot does, in the nominal peg frame {p̄}: ``press_out_n`` along +X_p̄
+    (outward, past the hull edge) and ``press_down_n`` along −Z_p̄; the wanted reading is then
+    (f_x, f_z) = (−press_out_n, +press_down_n). See docs/stage1.md for why the default holds.
+
+    Attributes:
+        approach_speed_m_s: speed along the nominal hole axis before contact [m/s].
+        contact_force_n: |f| of the reading that ends the approach [N].
+        press_out_n: the largest outward push along +X_p̄ in the align phase [N].
+        press_down_n: push along −Z_p̄ held in contact [N].
+        mass_lin_kg: virtual mass of the translations [kg].
+        damping_lin_ns_m: virtual damping of the translations [N·s/m] (force tracking, K = 0).
+        mass_rot_kgm2: virtual inertia of the out-of-plane rotations [kg·m²].
+        damping_rot_nms_rad: virtual damping of the out-of-plane rotations from the align
+            phase on [N·m·s/rad].
+        damping_rot_seat_nms_rad: the same in the seat phase; large enough that a one-peg
+            contact stays loaded while the other peg comes down (docs/stage1.md) [N·m·s/rad].
+        damping_y_seat_ns_m: damping along Y_p̄ in the seat phase [N·s/m].
+        max_speed_m_s: translational speed limit in contact [m/s].
+        max_rate_rad_s: rotation rate limit in contact [rad/s].
+        max_force_error_n: force error clip [N].
+        max_moment_error_nm: moment error clip [N·m].
+        pivot: ``"hole"`` (nominal O_h at contact, default) or ``"roots"`` (O_p̄).
+        filter_tau_s: time constant of the low-pass used by the phase tests [s].
+        seat_tol_moment_nm: |m_c,x| below this ends the seat phase [N·m].
+        seat_hold_s: the seat test must hold this long [s].
+        press_ramp_s: the residual test waits this long after the align phase starts [s].
+        press_rate_n_s: the outward press grows at this rate up to ``press_out_n`` [N/s].
+        climb_tol_m: if the pivot rises this far along the hole axis above its lowest point
+            in the align phase, the outward press is lifting the pegs onto the outward rim:
+            the press is halved and stops growing [m].
+        tol_force_y_n: |f_y| below this to declare [N].
+        tol_moment_nm: |m_c,x| and |m_c,z| (about the pivot) below this to declare [N·m].
+        tol_press_n: |f_x − f_x,des| and |f_z − f_z,des| below this to declare [N].
+        tol_travel_m: the commanded translation over the last ``hold_s`` below this [m].
+        tol_turn_rad: the commanded out-of-plane rotation over the last ``hold_s`` below
+            this [rad].
+        hold_s: the residual and steadiness tests must hold this long before probing [s].
+        probe_moment_nm: moment offset of the rotation probes [N·m].
+        probe_force_n: force offset of the translation probe [N].
+        probe_s: duration of each probe half (+ then −) [s].
+        probe_settle_s: pause after each axis's probe [s].
+        probe_max_fraction: a probe passes when the motion it causes stays below this fraction
+            of the motion it would cause in free space (offset / damping × probe_s).
+        dt_s: control period [s].
+    """
+
+    approach_speed_m_s: float = 0.005
+    contact_force_n: float = 1.0
+    press_out_n: float = 2.0
+    press_down_n: float = 5.0
+    mass_lin_kg: float = 3.0
+    damping_lin_ns_m: float = 1500.0
+    mass_rot_kgm2: float = 0.004
+    damping_rot_nms_rad: float = 3.0
+    damping_rot_seat_nms_rad: float = 3.0
+    damping_y_seat_ns_m: float = 6000.0
+    max_speed_m_s: float = 0.005
+    max_rate_rad_s: float = 0.1
+    max_force_error_n: float = 20.0
+    max_moment_error_nm: float = 1.0
+    pivot: str = "hole"
+    filter_tau_s: float = 0.05
+    seat_tol_moment_nm: float = 0.012
+    seat_hold_s: float = 0.3
+    press_ramp_s: float = 1.0
+    press_rate_n_s: float = 1.0
+    climb_tol_m: float = 1e-4
+    tol_force_y_n: float = 0.15
+    tol_moment_nm: float = 0.006
+    tol_press_n: float = 0.5
+    tol_travel_m: float = 3e-5
+    tol_turn_rad: float = 0.002
+    hold_s: float = 0.3
+    probe_moment_nm: float = 0.02
+    probe_force_n: float = 0.2
+    probe_s: float = 0.4
+    probe_settle_s: float = 0.2
+    probe_max_fraction: float = 0.35
+    dt_s: float = 0.002
+
+    def __post_init__(self) -> None:
+        check_range("approach_speed_m_s", self.approach_speed_m_s, 0.0, 0.05, lo_open=True)
+        check_positive("contact_force_n", self.contact_force_n)
+        check_range("press_out_n", self.press_out_n, 0.0, 30.0)
+        check_range("press_down_n", self.press_down_n, 0.0, 30.0, lo_open=True)
+        if self.contact_force_n >= self.press_down_n:
+            raise ConfigError(
+                f"contact_force_n: expected a value < press_down_n = {self.press_down_n}, "
+                f"got {self.contact_force_n!r}"
+            )
+        for name in (
+            "mass_lin_kg",
+            "damping_lin_ns_m",
+            "mass_rot_kgm2",
+            "damping_rot_nms_rad",
+            "damping_rot_seat_nms_rad",
+            "damping_y_seat_ns_m",
+            "max_speed_m_s",
+            "max_rate_rad_s",
+            "max_force_error_n",
+            "max_moment_error_nm",
+            "filter_tau_s",
+            "seat_tol_moment_nm",
+            "seat_hold_s",
+            "press_ramp_s",
+            "press_rate_n_s",
+            "climb_tol_m",
+            "tol_force_y_n",
+            "tol_moment_nm",
+            "tol_press_n",
+            "tol_travel_m",
+            "tol_turn_rad",
+            "hold_s",
+            "probe_s",
+            "probe_settle_s",
+            "probe_max_fraction",
+            "dt_s",
+        ):
+            object.__setattr__(self, name, check_positive(name, getattr(self, name)))
+        for name in ("probe_moment_nm", "probe_force_n"):
+            object.__setattr__(self, name, check_nonneg(name, getattr(self, name)))
+        if self.pivot not in PIVOTS:
+            raise ConfigError(f"pivot: expected one of {list(PIVOTS)}, got {self.pivot!r}")
+        if self.approach_speed_m_s * self.dt_s > 0.002:
+            raise ConfigError(
+                f"approach_speed_m_s: expected <= {0.002 / self.dt_s} m/s (2 mm per period), "
+                f"got {self.approach_speed_m_s!r}"
+            )
+        self.admittance().check_stable()
+        self.admittance(seat=True).check_stable()
+
+    @property
+    def wrench_des_pbar(self) -> np.ndarray:
+        """The wanted reading (f_x, f_y, f_z, m_x, m_y, m_z) with the full press [N, N·m]."""
+        return np.array([-self.press_out_n, 0.0, self.press_down_n, 0.0, 0.0, 0.0])
+
+    def admittance(self, seat: bool = False) -> AdmittanceConfig:
+        """The admittance that runs in contact (force tracking, K = 0 on every axis)."""
+        ml, dl, mr = self.mass_lin_kg, self.damping_lin_ns_m, self.mass_rot_kgm2
+        dr = self.damping_rot_seat_nms_rad if seat else self.damping_rot_nms_rad
+        dy = self.damping_y_seat_ns_m if seat else dl
+        my = max(ml, dy * self.dt_s)  # keeps (D/M)·dt <= 1 on a heavily damped axis
+        return AdmittanceConfig(
+            mass=(ml, my, ml, mr, mr, mr),
+            stiffness=0.0,
+            damping=(dl, dy, dl, dr, dr, dr),
+            wrench_des=self.wrench_des_pbar,
+            max_vel=(self.max_speed_m_s,) * 3 + (self.max_rate_rad_s,) * 3,
+            max_wrench_error=(self.max_force_error_n,) * 3 + (self.max_moment_error_nm,) * 3,
+            dt_s=self.dt_s,
+        )
+
+    def as_dict(self) -> dict[str, object]:
+        return asdict(self)
+
+
+def pivot_increment(pivot_pbar_m: np.ndarray, v: np.ndarray, dt_s: float) -> np.ndarray:
+    """The {p̄} increment that moves the pivot by v[:3]·Δt and turns by v[3:]·Δt about it.
+
+    With T_new = T @ [R, c + vΔt − R c; 0, 1] the pivot point c (in {p̄}) goes to c + vΔt
+    and the frame turns by R = exp(ω Δt); returns (Δp, Δr) for :class:`PoseIncrement`.
+    """
+    c = np.asarray(pivot_pbar_m, dtype=float)
+    rot = np.asarray(v[3:], dtype=float) * dt_s
+    trans = c + np.asarray(v[:3], dtype=float) * dt_s - so3_exp(rot) @ c
+    return np.concatenate([trans, rot])
+
+
+class ContactAdjustmentController(Controller):
+    """Approach, detect contact, adjust to the symmetric constrained state, declare it.
+
+    Args:
+        config: the parameters.
+        T_world_h: the nominal hole frame from CAD (``sim.info.T_world_h``), 4x4.
+
+    Attributes:
+        phase: :class:`Phase` now.
+        t_contact_s: time the approach ended (``None`` before).
+        t_reached_s: time the constrained state was declared (``None`` before).
+        probe_excursions: the last probe cycle's excursion per probed axis [rad, rad, m].
+    """
+
+    def __init__(self, config: ContactAdjustmentConfig, T_world_h: np.ndarray) -> None:
+        if not isinstance(config, ContactAdjustmentConfig):
+            raise ConfigError(
+                f"config: expected ContactAdjustmentConfig, got {type(config).__name__}"
+            )
+        T = np.asarray(T_world_h, dtype=float)
+        if T.shape != (4, 4) or not np.all(np.isfinite(T)):
+            raise ConfigError(f"T_world_h: expected a finite 4x4 pose, got shape {T.shape}")
+        self.config = config
+        self.T_world_h = T.copy()
+        self._adm_seat = AdmittanceController(config.admittance(seat=True))
+        self._adm_align = AdmittanceController(config.admittance())
+        self._adm = self._adm_seat
+        self._wdes = config.wrench_des_pbar
+        self._alpha = 1.0 - math.exp(-config.dt_s / config.filter_tau_s)
+        self.reset()
+
+    # -- state --------------------------------------------------------------------------------
+
+    def reset(self, obs: Observation | None = None) -> None:
+        self.phase = Phase.APPROACH
+        self.t_contact_s: float | None = None
+        self.t_reached_s: float | None = None
+        self.probe_excursions = np.full(3, np.nan)
+        self.n_probe_cycles = 0
+        self.phase_log: list[tuple[float, str]] = []
+        self._adm = self._adm_seat
+        self._adm_seat.reset()
+        self._adm_align.reset()
+        self._pivot_pbar = np.zeros(3)
+        self._w_filt = np.zeros(6)
+        self._v_filt = np.zeros(6)
+        self._v = np.zeros(6)
+        self._ok_since: float | None = None
+        self._t_phase = 0.0
+        self._t_align = 0.0
+        self._x_hist: list[tuple[float, np.ndarray]] = []
+        self._press_out = 0.0
+        self._press_frozen = False
+        self._z_min = math.inf
+        self.climbed = False
+        self._wdes_now = self._wdes.copy()
+        self._probe_lo = np.full(3, np.inf)
+        self._probe_hi = np.full(3, -np.inf)
+
+    @property
+    def reached(self) -> bool:
+        return self.phase is Phase.REACHED
+
+    @property
+    def pivot_pbar_m(self) -> np.ndarray:
+        """The rotation pivot in {p̄} [m] (zero before contact)."""
+        return self._pivot_pbar.copy()
+
+    @property
+    def filtered_wrench(self) -> np.ndarray:
+        """The low-passed reading about the pivot (f, m_c) [N, N·m]."""
+        return self._w_filt.copy()
+
+    @property
+    def press_out_n(self) -> float:
+        """The outward press held now [N]."""
+        return self._press_out
+
+    @property
+    def residuals(self) -> np.ndarray:
+        """The low-passed out-of-plane residuals (f_y [N], m_c,x, m_c,z [N·m])."""
+        w = self._w_filt
+        return np.array([w[1], w[3], w[5]])
+
+    # -- control ------------------------------------------------------------------------------
+
+    def _about_pivot(self, w: np.ndarray) -> np.ndarray:
+        out = w.copy()
+        out[3:] = w[3:] - np.cross(self._pivot_pbar, w[:3])
+        return out
+
+    def _increment(self, v: np.ndarray) -> PoseIncrement:
+        return PoseIncrement(pivot_increment(self._pivot_pbar, v, self.config.dt_s))
+
+    def step(self, obs: Observation) -> PoseIncrement:
+        cfg = self.config
+        w = np.asarray(obs.wrench_pbar, dtype=float)
+        t = obs.t_s
+        if self.phase is Phase.APPROACH:
+            if float(np.linalg.norm(w[:3])) < cfg.contact_force_n:
+                down_pbar = -(obs.T_world_pbar[:3, :3].T @ self.T_world_h[:3, 2])
+                v = np.zeros(6)
+                v[:3] = cfg.approach_speed_m_s * down_pbar
+                self._v = v
+                return PoseIncrement(v * cfg.dt_s)
+            self._start_seat(obs)
+        wc = self._about_pivot(w)
+        self._w_filt += self._alpha * (wc - self._w_filt)
+        wdes = self._wdes.copy()
+        wa = wc.copy()
+        if self.phase is Phase.SEAT:
+            wdes[0] = 0.0
+            wa[5] = wdes[5]  # yaw held: with one peg loaded m_z is friction, not yaw error
+        else:
+            self._update_press(obs)
+            wdes[0] = -self._press_out
+            if self.phase is Phase.PROBE:
+                wdes += self._probe_offset(t)
+        self._wdes_now = wdes
+        wa[4] = wdes[4]  # hold the rotation about Y_p̄ (θ is stage 2's)
+        self._adm.set_wrench_des(wdes)
+        v = self._adm.velocity(wa)
+        v[4] = 0.0
+        self._v = v
+        self._v_filt += self._alpha * (v - self._v_filt)
+        self._advance(t)
+        return self._increment(v)
+
+    # -- phases -------------------------------------------------------------------------------
+
+    def _update_press(self, obs: Observation) -> None:
+        """Grow the outward press; halve and freeze it when the plate climbs."""
+        cfg = self.config
+        p_world = obs.T_world_pbar[:3, :3] @ self._pivot_pbar + obs.T_world_pbar[:3, 3]
+        z = float((p_world - self.T_world_h[:3, 3]) @ self.T_world_h[:3, 2])
+        self._z_min = min(self._z_min, z)
+        if not self._press_frozen and z - self._z_min > cfg.climb_tol_m:
+            self._press_out *= 0.5
+            self._press_frozen = True
+            self.climbed = True
+        if not self._press_frozen:
+            self._press_out = min(cfg.press_out_n, self._press_out + cfg.press_rate_n_s * cfg.dt_s)
+
+    def _start_seat(self, obs: Observation) -> None:
+        self.phase = Phase.SEAT
+        self.phase_log.append((obs.t_s, Phase.SEAT.value))
+        self.t_contact_s = obs.t_s
+        self._t_phase = obs.t_s
+        if self.config.pivot == "hole":
+            self._pivot_pbar = (inv_T(obs.T_world_pbar) @ self.T_world_h[:, 3])[:3]
+        else:
+            self._pivot_pbar = np.zeros(3)
+        self._w_filt = self._about_pivot(np.asarray(obs.wrench_pbar, dtype=float))
+        self._adm.reset()
+        self._adm.set_velocity(self._v)
+        self._v_filt = self._v.copy()
+        self._ok_since = None
+
+    def _residuals_ok(self, seat: bool) -> bool:
+        cfg = self.config
+        w = self._w_filt
+        if seat:
+            return (
+                abs(w[3]) < cfg.seat_tol_moment_nm
+                and abs(w[2] - self._wdes[2]) < 2.0 * cfg.tol_press_n
+            )
+        return (
+            abs(w[1]) < cfg.tol_force_y_n
+            and abs(w[3]) < cfg.tol_moment_nm
+            and abs(w[5]) < cfg.tol_moment_nm
+            and abs(w[0] + self._press_out) < cfg.tol_press_n
+            and abs(w[2] - self._wdes[2]) < cfg.tol_press_n
+        )
+
+    def _steady(self, t: float) -> bool:
+        """The robot's commanded motion over the last ``hold_s`` stayed within the limits."""
+        cfg = self.config
+        x = self._adm.x
+        self._x_hist.append((t, x.copy()))
+        while self._x_hist and self._x_hist[0][0] < t - cfg.hold_s - 1e-9:
+            self._x_hist.pop(0)
+        if t - self._x_hist[0][0] < cfg.hold_s - cfg.dt_s - 1e-9:
+            return False
+        d = x - self._x_hist[0][1]
+        return (
+            float(np.linalg.norm(d[:3])) < cfg.tol_travel_m
+            and max(abs(d[3]), abs(d[5])) < cfg.tol_turn_rad
+        )
+
+    def _held(self, ok: bool, t: float, hold_s: float) -> bool:
+        if not ok:
+            self._ok_since = None
+            return False
+        if self._ok_since is None:
+            self._ok_since = t
+        return t - self._ok_since >= hold_s - 1e-9
+
+    def _probe_period(self) -> float:
+        return 2.0 * self.config.probe_s + self.config.probe_settle_s
+
+    def _probe_offset(self, t: float) -> np.ndarray:
+        cfg = self.config
+        tau = t - self._t_phase
+        k = int(tau // self._probe_period()) % len(PROBE_AXES)
+        r = tau % self._probe_period()
+        out = np.zeros(6)
+        axis = PROBE_AXES[k]
+        amp = cfg.probe_force_n if axis < 3 else cfg.probe_moment_nm
+        if r < cfg.probe_s:
+            out[axis] = amp
+        elif r < 2.0 * cfg.probe_s:
+            out[axis] = -amp
+        return out
+
+    def _advance(self, t: float) -> None:
+        before = self.phase
+        self._advance_phase(t)
+        if self.phase is not before:
+            self.phase_log.append((t, self.phase.value))
+
+    def _advance_phase(self, t: float) -> None:
+        cfg = self.config
+        if self.phase is Phase.SEAT:
+            if self._held(self._residuals_ok(seat=True), t, cfg.seat_hold_s):
+                self._adm_align.reset()
+                self._adm_align.set_velocity(self._adm_seat.v)
+                self._adm = self._adm_align
+                self._x_hist = []
+                self.phase = Phase.ALIGN
+                self._t_align = t
+                self._t_phase = t
+                self._ok_since = None
+        elif self.phase is Phase.ALIGN:
+            if t - self._t_align < cfg.press_ramp_s or (
+                not self._press_frozen and self._press_out < cfg.press_out_n
+            ):
+                return
+            steady = self._steady(t)
+            if self._held(self._residuals_ok(seat=False), t, cfg.hold_s) and steady:
+                self._start_probe(t)
+        elif self.phase is Phase.PROBE:
+            self._probe_update(t)
+
+    def _start_probe(self, t: float) -> None:
+        self.phase = Phase.PROBE
+        self._t_phase = t
+        self._ok_since = None
+        self._probe_lo[:] = np.inf
+        self._probe_hi[:] = -np.inf
+
+    def _probe_update(self, t: float) -> None:
+        cfg = self.config
+        x = self._adm.x
+        tau = t - self._t_phase
+        per = self._probe_period()
+        k = int(tau // per)
+        r = tau % per
+        if k >= len(PROBE_AXES):
+            # a full cycle: judge it
+            exc = self._probe_hi - self._probe_lo
+            self.probe_excursions = exc.copy()
+            self.n_probe_cycles += 1
+            limits = cfg.probe_max_fraction * cfg.probe_s * np.array(
+                [
+                    cfg.probe_moment_nm / cfg.damping_rot_nms_rad,
+                    cfg.probe_moment_nm / cfg.damping_rot_nms_rad,
+                    cfg.probe_force_n / cfg.damping_lin_ns_m,
+                ]
+            )
+            if np.all(exc < limits) and self._residuals_ok(seat=False):
+                self.phase = Phase.REACHED
+                self.t_reached_s = t
+            else:
+                # something moved: let it settle, then probe again
+                self.phase = Phase.ALIGN
+                self._t_align = t - cfg.press_ramp_s
+                self._ok_since = None
+                self._x_hist = []
+            return
+        if r < 2.0 * cfg.probe_s:
+            axis = PROBE_AXES[k]
+            self._probe_lo[k] = min(self._probe_lo[k], float(x[axis]))
+            self._probe_hi[k] = max(self._probe_hi[k], float(x[axis]))

@@ -1,0 +1,128 @@
+"""Run one full three-stage episode (the main job): `multipih demo [--set Q1] [--seed N]`.
+
+A random grasp tilt (from the seed) over the range stage 2 supports, the UR5e cell with a noisy
+wrist sensor; prints progress, a summary (stage times, θ̂ vs the true θ, outcome), writes the
+episode file and says how to view it. The last line is JSON; the exit status is 0 on success.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+import time
+from collections.abc import Callable
+from pathlib import Path
+
+import numpy as np
+
+from multipih.experiment.pipeline import draw_deviation, make_strategy, run_episode
+from multipih.geometry import load_set
+from multipih.model import SceneConfig
+from multipih.sim import Observation, SensorConfig, Sim, SimConfig
+from multipih.strategy import ThreeStageStrategy
+
+
+def add_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--set", default="Q1", help="Q1, Q2, Q3 or a spec .toml (default Q1)")
+    p.add_argument(
+        "--seed", type=int, default=0, help="seed of the scene and the noise (default 0)"
+    )
+    p.add_argument("--out", default="out", help="folder for the episode file (default ./out)")
+    p.add_argument("--drive", default="ur5e", choices=["ur5e", "wrist"], help="default ur5e")
+    p.add_argument("--view", action="store_true", help="show the episode live in the web viewer")
+    p.add_argument("--port", type=int, default=8080, help="viewer port with --view (default 8080)")
+
+
+class _Progress:
+    """One status line, refreshed on a terminal; stage changes only, otherwise."""
+
+    def __init__(self) -> None:
+        self.tty = sys.stderr.isatty()
+        self.last = 0.0
+        self.stage = ""
+        self.t0 = time.perf_counter()
+
+    def __call__(self, obs: Observation, strategy: ThreeStageStrategy) -> None:
+        stage = strategy.stage.value
+        if stage != self.stage:
+            self.stage = stage
+            if not self.tty:
+                print(f"  t = {obs.t_s:6.2f} s  {stage}", file=sys.stderr, flush=True)
+        if self.tty and time.perf_counter() - self.last > 0.2:
+            self.last = time.perf_counter()
+            f = obs.wrench_pbar
+            sys.stderr.write(
+                f"\r  t = {obs.t_s:6.2f} s  {stage:8s} {strategy.substate:11s} "
+                f"f = ({f[0]:+6.2f}, {f[1]:+6.2f}, {f[2]:+6.2f}) N   "
+            )
+            sys.stderr.flush()
+
+    def close(self) -> None:
+        if self.tty:
+            sys.stderr.write("\n")
+
+
+def run(args: argparse.Namespace) -> int:
+    peg_set = load_set(args.set)
+    sim = Sim(peg_set, SceneConfig(drive=args.drive), SimConfig(time_limit_s=120.0), SensorConfig())
+    dev = draw_deviation(peg_set, np.random.default_rng(args.seed))
+    strategy = make_strategy(sim, seed=args.seed)
+    print(
+        f"multipih demo: {peg_set.name} ({peg_set.n_pegs} pegs, clearance "
+        f"{peg_set.radial_clearance_mm:.3f} mm), {args.drive}, seed {args.seed}: "
+        f"grasp tilt θ = {math.degrees(dev.grasp_tilt_rad):.2f}° (unknown to the robot)",
+        flush=True,
+    )
+    progress = _Progress()
+    hooks: list[Callable[[Observation, ThreeStageStrategy], object]] = [progress]
+    live = None
+    if args.view:
+        from multipih.viewer import LiveViewer  # type: ignore[attr-defined]
+
+        live = LiveViewer.for_sim(sim, port=args.port)
+        print(f"  live view at {live.url}", flush=True)
+        hooks.append(live.on_step)
+
+    def on_step(obs: Observation, st: ThreeStageStrategy) -> None:
+        for h in hooks:
+            h(obs, st)
+
+    t0 = time.perf_counter()
+    row, episode = run_episode(sim, strategy, seed=args.seed, deviation=dev, on_step=on_step)
+    progress.close()
+    wall = time.perf_counter() - t0
+    out = Path(args.out)
+    path = episode.save(out / f"episode_{peg_set.name}_seed{args.seed}.npz") if episode else None
+    print(f"  stage 1 (constrained state):   {row['stage1_time_s']:6.2f} s")
+    print(
+        f"  stage 2 (estimate, compensate): {row['stage2_time_s']:6.2f} s   "
+        f"θ̂ = {row['theta_est_deg']:.2f}°  (true {row['theta_true_deg']:.2f}°, "
+        f"error {row['theta_err_deg']:+.2f}°)"
+    )
+    print(f"  stage 3 (insertion):            {row['stage3_time_s']:6.2f} s")
+    print(
+        f"  outcome: {row['outcome']} at t = {row['total_time_s']:.2f} s ({row['message']}); "
+        f"wall {wall:.1f} s"
+    )
+    if path is not None:
+        print(f"  episode: {path}   view it with: multipih view {path}")
+    print(
+        json.dumps(
+            {
+                "success": bool(row["success"]),
+                "outcome": row["outcome"],
+                "theta_true_deg": row["theta_true_deg"],
+                "theta_est_deg": row["theta_est_deg"],
+                "total_time_s": row["total_time_s"],
+                "stage_times_s": {k: row[f"{k}_time_s"] for k in ("stage1", "stage2", "stage3")},
+                "episode_path": str(path) if path else None,
+                "wall_s": wall,
+            },
+            default=lambda o: None if isinstance(o, float) and not math.isfinite(o) else o,
+        )
+    )
+    if live is not None:
+        live.finish()
+    return 0 if row["success"] else 1

@@ -1,0 +1,319 @@
+"""Full three-stage episodes from random grasp tilts: the whole strategy's success and cycle time.
+
+``multipih experiment pipeline --sets Q1 Q2 Q3 --trials N --out DIR`` runs N episodes per set
+(grasp tilt θ uniform over the range stage 2 supports, out-of-plane grasp errors, hole position
+errors), in parallel and resumable, and writes ``summary.json`` (keyed by set), ``pipeline.md``
+/ ``pipeline.csv`` (success rate, per-stage and total cycle time, estimation error, failure
+reasons by stage) and one episode file per trial under ``episodes/``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import json
+import math
+import time
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from multipih.experiment.episode import Episode, EpisodeRecorder
+from multipih.experiment.runner import run_trials
+from multipih.experiment.skills import load_skill, skill_available
+from multipih.geometry import PegHoleSet, load_set
+from multipih.geometry.transforms import rotx, roty, rotz
+from multipih.model import SceneConfig
+from multipih.sim import InitialDeviation, Observation, PoseIncrement, SensorConfig, Sim, SimConfig
+from multipih.strategy import Stage, StrategyConfig, ThreeStageStrategy
+
+THETA_RANGE_DEG = (20.0, 60.0)
+OUT_OF_PLANE_DEG = 2.0
+OFFSET_MM = 1.0
+
+
+def start_position_h_m(
+    peg_set: PegHoleSet, dev_tilt: float, rot_x: float, rot_z: float, gap_m: float
+) -> tuple[float, float, float]:
+    """The scenario's start of O_p̄ in the nominal {h}: the hull tips over their holes.
+
+    This is the cell's rough pre-positioning (in the paper a person sets the grasp angle and
+    starts the robot above the holes); the strategy sees none of it.
+    """
+    from multipih.geometry import equivalent_plane
+
+    ep = equivalent_plane(peg_set)
+    s, l = ep.half_spacing_m, peg_set.peg_length_m
+    r, R = peg_set.peg_radius_m, peg_set.hole_radius_m
+    R_err = roty(dev_tilt) @ rotx(rot_x) @ rotz(rot_z)
+    x0 = l * math.sin(dev_tilt) - (R - r * math.cos(dev_tilt))
+    phi = np.linspace(0.0, 2.0 * math.pi, 181)
+    z_low = math.inf
+    for y in (-s, s):
+        tip = R_err @ np.array([0.0, y, -l])
+        rim = tip + r * (np.outer(np.cos(phi), R_err[:, 0]) + np.outer(np.sin(phi), R_err[:, 1]))
+        z_low = min(z_low, float(rim[:, 2].min()))
+    return (x0, 0.0, -z_low + gap_m)
+
+
+def draw_deviation(peg_set: PegHoleSet, rng: np.random.Generator) -> InitialDeviation:
+    """A random scene: θ ~ U(20°, 60°), out-of-plane grasp errors, hole position error."""
+    th = math.radians(rng.uniform(*THETA_RANGE_DEG))
+    ex, ez = (math.radians(rng.uniform(-OUT_OF_PLANE_DEG, OUT_OF_PLANE_DEG)) for _ in range(2))
+    off = rng.uniform(-OFFSET_MM, OFFSET_MM, 2) * 1e-3
+    return InitialDeviation(
+        grasp_tilt_rad=th,
+        grasp_rot_x_rad=ex,
+        grasp_rot_z_rad=ez,
+        hole_offset_h_m=(float(off[0]), float(off[1]), 0.0),
+        start_h_m=start_position_h_m(peg_set, th, ex, ez, 0.002),
+    )
+
+
+def make_strategy(
+    sim: Sim, *, method: str = "E", seed: int = 0, mu: float | None = None
+) -> ThreeStageStrategy:
+    """The strategy for a simulator's set, with the set's learned skill and calibrated μ*."""
+    from dataclasses import replace
+
+    skill = load_skill(sim.peg_set.name) if skill_available(sim.peg_set.name) else None
+    base = StrategyConfig()
+    stage3 = replace(
+        skill.insertion_config if skill else base.stage3, seed=seed, method=method if skill else "A"
+    )
+    cfg = replace(
+        base,
+        mu=mu if mu is not None else (skill.mu if skill else sim.peg_set.friction),
+        stage3=stage3,
+    )
+    return ThreeStageStrategy(
+        cfg,
+        sim.peg_set,
+        sim.info,
+        regressor=skill.regressor if skill else None,
+        S=skill.S if skill else None,
+    )
+
+
+def run_episode(
+    sim: Sim,
+    strategy: ThreeStageStrategy,
+    *,
+    seed: int,
+    deviation: InitialDeviation,
+    record: bool = True,
+    on_step: Callable[[Observation, ThreeStageStrategy], None] | None = None,
+) -> tuple[dict[str, Any], Episode | None]:
+    """One full episode. Returns a summary row and the episode (if recorded)."""
+    obs = sim.reset(seed, deviation)
+    strategy.reset(obs)
+    rec = EpisodeRecorder(sim, seed=seed, controller=strategy.config) if record else None
+    t0 = time.perf_counter()
+    while not sim.done:
+        if strategy.finished:
+            sim.abort(strategy.failure or "strategy finished without inserting")
+            break
+        cmd = strategy.step(obs)
+        obs = sim.step(cmd)
+        if rec is not None:
+            s_p, branch = strategy.last_s_p
+            rec.record(
+                obs,
+                cmd.delta_pbar if isinstance(cmd, PoseIncrement) else None,
+                stage=strategy.stage.value,
+                substate=strategy.substate,
+                s_p=s_p,
+                branch=branch,
+            )
+        if on_step is not None:
+            on_step(obs, strategy)
+    wall = time.perf_counter() - t0
+    out = sim.outcome
+    times = _stage_times(strategy.events, out.t_s)
+    row: dict[str, Any] = {
+        "set": sim.peg_set.name,
+        "seed": seed,
+        "success": out.success,
+        "outcome": out.kind.value,
+        "message": out.message,
+        "failed_stage": "" if out.success else _failed_stage(strategy, out.kind.value),
+        "theta_true_deg": math.degrees(deviation.grasp_tilt_rad),
+        "theta_est_deg": (
+            math.degrees(strategy.theta_hat_rad)
+            if strategy.theta_hat_rad is not None
+            else float("nan")
+        ),
+        "total_time_s": out.t_s,
+        **{f"{k}_time_s": v for k, v in times.items()},
+        "wall_s": wall,
+    }
+    row["theta_err_deg"] = row["theta_est_deg"] - row["theta_true_deg"]
+    episode = None
+    if rec is not None:
+        for e in strategy.events:
+            rec.event(**e)
+        episode = rec.finish(out, summary=row)
+    return row, episode
+
+
+def _stage_times(events: list[dict[str, Any]], t_end: float) -> dict[str, float]:
+    starts = [(e["name"], e["t_s"]) for e in events if e["kind"] == "stage"]
+    out = {"stage1": float("nan"), "stage2": float("nan"), "stage3": float("nan")}
+    for i, (name, t) in enumerate(starts):
+        t_next = starts[i + 1][1] if i + 1 < len(starts) else t_end
+        if name in out:
+            out[name] = t_next - t
+    return out
+
+
+def _failed_stage(strategy: ThreeStageStrategy, kind: str) -> str:
+    for e in reversed(strategy.events):
+        if e["kind"] == "abort":
+            return str(e["stage"])
+    st = strategy.stage
+    return st.value if st not in (Stage.DONE, Stage.RETRACT) else "retract"
+
+
+# -- the experiment ------------------------------------------------------------------------------
+
+_SIMS: dict[tuple[str, str], Sim] = {}
+
+
+def _sim(set_name: str, drive: str) -> Sim:
+    key = (set_name, drive)
+    if key not in _SIMS:
+        _SIMS.clear()
+        _SIMS[key] = Sim(
+            load_set(set_name),
+            SceneConfig(drive=drive),
+            SimConfig(time_limit_s=120.0),
+            SensorConfig(),
+        )
+    return _SIMS[key]
+
+
+def pipeline_trial(spec: dict[str, Any]) -> dict[str, Any]:
+    sim = _sim(spec["set"], spec["drive"])
+    rng = np.random.default_rng(spec["seed"])
+    dev = draw_deviation(sim.peg_set, rng)
+    strategy = make_strategy(sim, seed=int(spec["seed"]))
+    row, ep = run_episode(
+        sim, strategy, seed=int(spec["seed"]), deviation=dev, record=bool(spec["episodes"])
+    )
+    if ep is not None:
+        path = Path(spec["out"]) / "episodes" / f"{spec['id']}.npz"
+        ep.save(path)
+        row["episode_path"] = str(path)
+    return row
+
+
+def add_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--sets", nargs="+", default=["Q1", "Q2", "Q3"])
+    p.add_argument("--trials", type=int, default=40)
+    p.add_argument("--out", required=True)
+    p.add_argument("--drive", default="ur5e", choices=["ur5e", "wrist"])
+    p.add_argument("--processes", type=int, default=None)
+    p.add_argument("--seed", type=int, default=1000, help="first seed (trial i uses seed + i)")
+    p.add_argument("--no-episodes", action="store_true", help="do not write episode files")
+
+
+def run(args: argparse.Namespace) -> int:
+    out = Path(args.out)
+    specs = [
+        {
+            "id": f"{s}_{args.drive}_{i:03d}",
+            "set": s,
+            "drive": args.drive,
+            "seed": args.seed + i,
+            "episodes": not args.no_episodes,
+            "out": str(out),
+        }
+        for s in args.sets
+        for i in range(args.trials)
+    ]
+    t0 = time.perf_counter()
+    rows = run_trials(pipeline_trial, specs, out, processes=args.processes, label="pipeline")
+    summary = summarise(rows, args.sets)
+    summary["_run"] = {
+        "wall_s": time.perf_counter() - t0,
+        "drive": args.drive,
+        "trials": args.trials,
+    }
+    write_tables(out, rows, summary)
+    print(json.dumps(summary, sort_keys=True))
+    return 0
+
+
+def summarise(rows: list[dict[str, Any]], sets: list[str]) -> dict[str, Any]:
+    out: dict[str, Any] = {}
+    for s in sets:
+        rs = [r for r in rows if r.get("set") == s]
+        ok = [r for r in rs if r.get("success")]
+        err = np.array(
+            [
+                abs(r["theta_err_deg"])
+                for r in rs
+                if math.isfinite(r.get("theta_err_deg", float("nan")))
+            ]
+        )
+        t = np.array([r["total_time_s"] for r in ok])
+        fails: dict[str, int] = {}
+        for r in rs:
+            if not r.get("success"):
+                key = f"{r.get('failed_stage', '?')}: {r.get('outcome', r.get('error', '?'))}"
+                fails[key] = fails.get(key, 0) + 1
+        entry: dict[str, Any] = {
+            "trials": len(rs),
+            "successes": len(ok),
+            "success_rate": len(ok) / len(rs) if rs else float("nan"),
+            "cycle_time_mean_s": float(t.mean()) if t.size else float("nan"),
+            "cycle_time_std_s": float(t.std()) if t.size else float("nan"),
+            "cycle_time_min_s": float(t.min()) if t.size else float("nan"),
+            "theta_mae_deg": float(err.mean()) if err.size else float("nan"),
+            "theta_max_deg": float(err.max()) if err.size else float("nan"),
+            "failures": fails,
+        }
+        for st in ("stage1", "stage2", "stage3"):
+            v = np.array(
+                [
+                    r[f"{st}_time_s"]
+                    for r in ok
+                    if math.isfinite(r.get(f"{st}_time_s", float("nan")))
+                ]
+            )
+            entry[f"{st}_time_mean_s"] = float(v.mean()) if v.size else float("nan")
+            entry[f"{st}_time_std_s"] = float(v.std()) if v.size else float("nan")
+        out[s] = entry
+    return out
+
+
+def write_tables(out: Path, rows: list[dict[str, Any]], summary: dict[str, Any]) -> None:
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "summary.json").write_text(
+        json.dumps(summary, indent=1, sort_keys=True), encoding="utf-8"
+    )
+    keys = sorted({k for r in rows for k in r if k != "traceback"})
+    with (out / "pipeline.csv").open("w", newline="", encoding="utf-8") as fh:
+        w = csv.DictWriter(fh, fieldnames=keys)
+        w.writeheader()
+        for r in rows:
+            w.writerow({k: r.get(k, "") for k in keys})
+    lines = [
+        "| set | SR | cycle time mean ± std (min) [s] | stage 1 | stage 2 | stage 3 "
+        "| θ MAE (max) [°] | failures |",
+        "|---|---|---|---|---|---|---|---|",
+    ]
+    for s, e in summary.items():
+        if s.startswith("_"):
+            continue
+        lines.append(
+            f"| {s} | {e['successes']}/{e['trials']} | {e['cycle_time_mean_s']:.2f} ± "
+            f"{e['cycle_time_std_s']:.2f} ({e['cycle_time_min_s']:.2f}) | "
+            f"{e['stage1_time_mean_s']:.2f} | {e['stage2_time_mean_s']:.2f} | "
+            f"{e['stage3_time_mean_s']:.2f} | "
+            f"{e['theta_mae_deg']:.2f} ({e['theta_max_deg']:.2f}) | "
+            f"{'; '.join(f'{k} ×{v}' for k, v in e['failures'].items()) or '—'} |"
+        )
+    (out / "pipeline.md").write_text("\n".join(lines) + "\n", encoding="utf-8")

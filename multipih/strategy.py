@@ -1,0 +1,480 @@
+"""The three-stage strategy as one controller: stage 1 → stage 2 → stage 3.
+
+1. **Contact adjustment** (:class:`~multipih.control.ContactAdjustmentController`): approach,
+   adjust to the symmetric constrained state, declare it from measurements.
+2. **Estimation and compensation** (the protocol measured in docs/estimation.md): press 10 N
+   straight down in {p̄}, then *rock* — turn slowly about Y_p̄ (0.1 rad/s) so the two contacts
+   slide at their friction limit — and estimate the plate tilt from the window's wrench rotated
+   into hole-aligned axes by the robot's own rotation β (:func:`~multipih.estimation.estimate_tilt`
+   with the calibrated μ*); θ̂ = plate tilt − β. Then lift straight up far enough for the tips to
+   clear the plate while turning, turn back by β and −θ̂ about O_p̄, shift by the statics' offset
+   of O_p from the hole axis — one jerk-limited ruckig move each — and come down to just above the
+   holes.
+3. **Insertion** (:class:`~multipih.control.InsertionController`, Algorithm 1).
+
+Every switch happens on what the robot measures (the stage-1 declaration, time, the estimate,
+the end of a planned move); per-stage timeouts and an estimate that failed end the episode with a
+retract (a jerk-limited lift). The strategy never sees the simulator; the episode loop asks
+:attr:`ThreeStageStrategy.finished` and records :attr:`events`.
+"""
+
+from __future__ import annotations
+
+import enum
+import math
+from collections.abc import Iterator, Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from multipih._validate import check_nonneg, check_positive, check_range
+from multipih.control.admittance import AdmittanceConfig, AdmittanceController
+from multipih.control.base import Controller
+from multipih.control.contact_adjustment import ContactAdjustmentConfig, ContactAdjustmentController
+from multipih.control.insertion import InsertionConfig, InsertionController, Regressor
+from multipih.estimation import (
+    PegHoleGeometry,
+    TiltEstimate,
+    estimate_tilt,
+    root_offset_m,
+    wrench_pbar_from_p,
+)
+from multipih.exceptions import ConfigError, EstimationError
+from multipih.geometry import PegHoleSet
+from multipih.geometry.transforms import inv_T, make_T, roty, so3_exp
+from multipih.model.scene import SceneInfo
+from multipih.sim.motion import CartesianMove, MotionLimits
+from multipih.sim.types import Command, Observation, PoseIncrement, PoseTarget
+
+
+class Stage(enum.Enum):
+    STAGE1 = "stage1"
+    STAGE2 = "stage2"
+    STAGE3 = "stage3"
+    RETRACT = "retract"
+    DONE = "done"
+
+
+@dataclass(frozen=True)
+class StrategyConfig:
+    """Parameters of the whole strategy.
+
+    Attributes:
+        stage1: the contact adjustment.
+        mu: the calibrated friction coefficient μ* (from the calibration protocol).
+        probe_press_n: the stage-2 press straight down in {p̄} [N].
+        probe_settle_s: press this long after the declaration before the rock [s].
+        probe_rock_rate_rad_s: the rock's rate about Y_p̄ (> 0: the tilt grows) [rad/s].
+        probe_rock_s: the rock's duration [s]; the window is its last ``probe_window_s``.
+        probe_window_s: the estimation window [s] (one sample per control period).
+        probe_damping_ns_m: the press admittance's damping on translations [N·s/m].
+        probe_approach_vel_m_s, probe_rock_vel_m_s: its speed limits while settling / rocking.
+        tare_lift_m: before the press, lift this far off the contact to zero the sensor in free
+            space (its bias drifts through stage 1); 0 skips it [m].
+        tare_wait_s: hold still this long in free space before zeroing [s].
+        wedge: use the 3-D edge-friction statics (see docs/statics.md).
+        fit_moment_bias: fit a constant moment bias with θ (needs a varying press).
+        theta_bounds_deg: θ search interval [deg].
+        lift_clearance_m: how far the tips clear the plate during the compensating turn [m].
+        return_gap_m: tips above the hole plate when stage 3 starts [m], plus room for a
+            residual tilt of ``return_tilt_margin_deg`` across the layout (the estimate's error
+            tilts the innermost peg lower than the hull pair).
+        motion: limits of the free-space moves.
+        stage3: Algorithm 1's configuration.
+        timeout_stage1_s, timeout_stage2_s, timeout_stage3_s: per-stage time limits [s].
+        retract_m: lift on an abort [m].
+        dt_s: control period [s].
+    """
+
+    stage1: ContactAdjustmentConfig = field(default_factory=ContactAdjustmentConfig)
+    mu: float = 0.39
+    probe_press_n: float = 10.0
+    probe_settle_s: float = 0.6
+    probe_rock_rate_rad_s: float = 0.1
+    probe_rock_s: float = 0.5
+    probe_window_s: float = 0.3
+    probe_damping_ns_m: float = 1500.0
+    probe_approach_vel_m_s: float = 0.002
+    probe_rock_vel_m_s: float = 0.006
+    tare_lift_m: float = 0.0015
+    tare_wait_s: float = 0.3
+    wedge: bool = True
+    fit_moment_bias: bool = False
+    theta_bounds_deg: tuple[float, float] = (5.0, 70.0)
+    lift_clearance_m: float = 0.004
+    return_gap_m: float = 0.0005
+    return_tilt_margin_deg: float = 2.5
+    motion: MotionLimits = field(default_factory=lambda: MotionLimits(v_lin=0.03, v_rot=0.4))
+    stage3: InsertionConfig = field(default_factory=InsertionConfig)
+    timeout_stage1_s: float = 30.0
+    timeout_stage2_s: float = 20.0
+    timeout_stage3_s: float = 60.0
+    retract_m: float = 0.02
+    dt_s: float = 0.002
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.stage1, ContactAdjustmentConfig):
+            raise ConfigError(
+                f"stage1: expected ContactAdjustmentConfig, got {type(self.stage1).__name__}"
+            )
+        if not isinstance(self.stage3, InsertionConfig):
+            raise ConfigError(f"stage3: expected InsertionConfig, got {type(self.stage3).__name__}")
+        check_range("mu", self.mu, 0.0, 2.0, lo_open=True, hi_open=True)
+        for name in (
+            "probe_press_n",
+            "probe_rock_s",
+            "probe_window_s",
+            "probe_damping_ns_m",
+            "probe_approach_vel_m_s",
+            "probe_rock_vel_m_s",
+        ):
+            check_positive(name, getattr(self, name))
+        check_nonneg("probe_settle_s", self.probe_settle_s)
+        check_range("tare_lift_m", self.tare_lift_m, 0.0, 0.01)
+        check_nonneg("tare_wait_s", self.tare_wait_s)
+        check_range("probe_rock_rate_rad_s", self.probe_rock_rate_rad_s, -0.5, 0.5)
+        if self.probe_window_s > self.probe_rock_s:
+            raise ConfigError(
+                f"probe_window_s: expected a value <= probe_rock_s ({self.probe_rock_s}), "
+                f"got {self.probe_window_s!r}"
+            )
+        lo, hi = (float(v) for v in self.theta_bounds_deg)
+        if not 0.0 < lo < hi < 85.0:
+            raise ConfigError(
+                f"theta_bounds_deg: expected 0 < lo < hi < 85, got {self.theta_bounds_deg!r}"
+            )
+        check_nonneg("lift_clearance_m", self.lift_clearance_m)
+        check_nonneg("return_gap_m", self.return_gap_m)
+        check_range("return_tilt_margin_deg", self.return_tilt_margin_deg, 0.0, 10.0)
+        for name in (
+            "timeout_stage1_s",
+            "timeout_stage2_s",
+            "timeout_stage3_s",
+            "retract_m",
+            "dt_s",
+        ):
+            check_positive(name, getattr(self, name))
+
+
+class ThreeStageStrategy(Controller):
+    """Runs the three stages on measurements only.
+
+    Args:
+        config: the strategy's parameters.
+        peg_set: the nominal (CAD) spec.
+        info: what the cell knows of the scene (nominal hole frame, tool transform, pair).
+        regressor: the stage-3 GMR (anything with ``predict``; see InsertionController).
+        S: the compliant component indices for Algorithm 1.
+    """
+
+    def __init__(
+        self,
+        config: StrategyConfig,
+        peg_set: PegHoleSet,
+        info: SceneInfo,
+        regressor: Regressor | None = None,
+        S: Sequence[int] | np.ndarray | None = None,
+    ) -> None:
+        self.config = config
+        self.peg_set = peg_set
+        self.info = info
+        self.geometry = PegHoleGeometry.from_diameters(
+            peg_set.peg_diameter_mm / 1000.0,
+            peg_set.hole_diameter_mm / 1000.0,
+            peg_set.peg_length_m,
+        )
+        from multipih.geometry import equivalent_plane
+
+        ep = equivalent_plane(peg_set)
+        self._half_spacing = ep.half_spacing_m
+        # how far the layout reaches inward of the hull edge: a residual tilt lowers the
+        # innermost peg by this times sin(tilt) below the hull pair
+        self._inner_extent_m = float(-ep.layout_p_m(peg_set)[:, 0].min()) + peg_set.peg_radius_m
+        self._regressor = regressor
+        self._S = S
+        self.reset()
+
+    # -- state -----------------------------------------------------------------------------
+
+    def reset(self, obs: Observation | None = None) -> None:
+        c = self.config
+        self.stage = Stage.STAGE1
+        self.substate = "approach"
+        self.events: list[dict[str, Any]] = []
+        self.estimate: TiltEstimate | None = None
+        self.theta_hat_rad: float | None = None
+        self.failure: str | None = None
+        self._stage1 = ContactAdjustmentController(c.stage1, self.info.T_world_h)
+        self._stage3 = InsertionController(c.stage3, self._regressor, self._S)
+        self._t_stage = 0.0 if obs is None else obs.t_s
+        self._window: list[np.ndarray] = []
+        self._betas: list[float] = []
+        self._press: AdmittanceController | None = None
+        self._lift_done: float | None = None
+        self._t_settle = 0.0
+        self._T_h_world = inv_T(self.info.T_world_h)
+        self._t_reached: float | None = None
+        self._moves: Iterator[PoseTarget] | None = None
+        self._stage3_started = False
+        self._started = False
+        if obs is not None:
+            self._start(obs)
+
+    def _start(self, obs: Observation) -> None:
+        self._T_cmd = obs.T_world_pbar.copy()
+        self._started = True
+        self._t_stage = obs.t_s
+        self._event(obs.t_s, "stage", name=Stage.STAGE1.value, substate="approach")
+
+    @property
+    def finished(self) -> bool:
+        """The strategy has nothing more to do (after an abort's retract)."""
+        return self.stage is Stage.DONE
+
+    @property
+    def stage3_log(self) -> Any:
+        return self._stage3.log if self._stage3_started else None
+
+    @property
+    def last_s_p(self) -> tuple[float, int]:
+        """(s_p, branch) of the last stage-3 step, (nan, -1) otherwise."""
+        ctl = self._stage3
+        if not self._stage3_started or self.stage is not Stage.STAGE3 or ctl._n == 0:
+            return math.nan, -1
+        # the controller's preallocated log (its public ``log`` copies: too slow per step)
+        k = min(ctl._n, len(ctl._log_sp)) - 1
+        return float(ctl._log_sp[k]), int(ctl._log_branch[k])
+
+    def _event(self, t_s: float, kind: str, **values: Any) -> None:
+        self.events.append({"t_s": float(t_s), "kind": kind, **values})
+
+    def _enter(self, stage: Stage, t_s: float, substate: str) -> None:
+        self._event(t_s, "stage", name=stage.value, substate=substate)
+        self.stage = stage
+        self.substate = substate
+        self._t_stage = t_s
+
+    def _abort(self, obs: Observation, reason: str) -> Command:
+        self.failure = reason
+        self._event(obs.t_s, "abort", stage=self.stage.value, reason=reason)
+        self.stage = Stage.RETRACT
+        self.substate = "retract"
+        T0 = self._T_cmd.copy()
+        up = self.info.T_world_h[:3, 2] * self.config.retract_m
+        T1 = T0.copy()
+        T1[:3, 3] = T1[:3, 3] + up
+        self._moves = CartesianMove(T0, T1, self.config.motion).targets(self.config.dt_s)
+        return self._next_move(obs)
+
+    def _next_move(self, obs: Observation) -> Command:
+        if self._moves is None:
+            return PoseIncrement.zero()
+        nxt = next(self._moves, None)
+        if nxt is None:
+            self._moves = None
+            return PoseIncrement.zero()
+        return nxt
+
+    # -- the loop --------------------------------------------------------------------------
+
+    def step(self, obs: Observation) -> Command:
+        cmd = self._step(obs)
+        # keep the robot's set point as the strategy commanded it (a retract starts from it)
+        if isinstance(cmd, PoseTarget):
+            self._T_cmd = np.array(cmd.T_world_pbar)
+        else:
+            inc = cmd.delta_pbar
+            self._T_cmd = self._T_cmd @ make_T(so3_exp(inc[3:]), inc[:3])
+        return cmd
+
+    def _step(self, obs: Observation) -> Command:
+        c = self.config
+        if not self._started:
+            self._start(obs)
+        t = obs.t_s
+        if self.stage is Stage.STAGE1:
+            if t - self._t_stage > c.timeout_stage1_s:
+                return self._abort(
+                    obs, f"stage 1: no constrained state within {c.timeout_stage1_s} s"
+                )
+            cmd: Command = self._stage1.step(obs)
+            self.substate = self._stage1.phase.value
+            if self._stage1.reached:
+                self._t_reached = t
+                self._event(t, "constrained_state", residuals=self._stage1.residuals.tolist())
+                self._enter(Stage.STAGE2, t, "lift" if c.tare_lift_m > 0 else "settle")
+                self._t_settle = t
+            return cmd
+        if self.stage is Stage.STAGE2:
+            return self._stage2(obs)
+        if self.stage is Stage.STAGE3:
+            if t - self._t_stage > c.timeout_stage3_s:
+                return self._abort(obs, f"stage 3: not inserted within {c.timeout_stage3_s} s")
+            if not self._stage3_started:
+                self._stage3.reset(obs)
+                self._stage3_started = True
+            return self._stage3.step(obs)
+        if self.stage is Stage.RETRACT:
+            cmd = self._next_move(obs)
+            if self._moves is None:
+                self.stage = Stage.DONE
+                self.substate = "done"
+            return cmd
+        return PoseIncrement.zero()
+
+    def _press_controller(self, v_lin: float) -> AdmittanceController:
+        c = self.config
+        return AdmittanceController(
+            AdmittanceConfig(
+                mass=(3.0, 3.0, 3.0, 0.04, 0.04, 0.04),
+                stiffness=(0.0, 0.0, 0.0, 20.0, 20.0, 20.0),
+                damping=(c.probe_damping_ns_m,) * 3 + (5.0, 5.0, 5.0),
+                wrench_des=(0.0, 0.0, c.probe_press_n, 0.0, 0.0, 0.0),
+                max_vel=(v_lin,) * 3 + (0.1, 0.1, 0.1),
+                dt_s=c.dt_s,
+            )
+        )
+
+    def _beta(self, obs: Observation) -> float:
+        """The robot's own rotation of {p̄} about Y relative to the nominal hole axes [rad]."""
+        R = (self._T_h_world @ obs.T_world_pbar)[:3, :3]
+        return math.atan2(float(R[0, 2]), float(R[0, 0]))
+
+    def _stage2(self, obs: Observation) -> Command:
+        c = self.config
+        t = obs.t_s
+        if t - self._t_stage > c.timeout_stage2_s:
+            return self._abort(obs, f"stage 2: not done within {c.timeout_stage2_s} s")
+        if self.substate == "lift":
+            # leave contact, hold still in free space, zero the sensor (its bias has drifted
+            # through stage 1), come back down under force control to the same state
+            if self._moves is None and self._lift_done is None:
+                T0 = self._T_cmd.copy()
+                T1 = T0.copy()
+                T1[:3, 3] = T1[:3, 3] + self.info.T_world_h[:3, 2] * c.tare_lift_m
+                self._moves = CartesianMove(T0, T1, c.motion).targets(c.dt_s)
+                self._lift_done = -1.0
+            if self._moves is not None:
+                cmd = self._next_move(obs)
+                if self._moves is None:
+                    self._lift_done = t
+                return cmd
+            if self._lift_done is not None and t - self._lift_done < c.tare_wait_s:
+                return PoseIncrement.zero()
+            self._event(t, "tare")
+            self.substate = "settle"
+            self._t_settle = t
+            return PoseIncrement(np.zeros(6), tare=True)
+        if self.substate in ("settle", "rock"):
+            if self._press is None:
+                self._press = self._press_controller(c.probe_approach_vel_m_s)
+                self._press.reset(obs)
+            v = self._press.velocity(obs.wrench_pbar)
+            v[3:] = 0.0  # rotations held, except the rock
+            in_contact = obs.wrench_pbar[2] > 0.5 * c.probe_press_n
+            if self.substate == "settle" and not in_contact:
+                self._t_settle = t  # the settling time counts from contact
+            if self.substate == "settle" and t - self._t_settle >= c.probe_settle_s:
+                rock = self._press_controller(c.probe_rock_vel_m_s)
+                rock.reset(obs)
+                rock.v = self._press.v.copy()
+                self._press = rock
+                self.substate = "rock"
+                self._t_rock = t
+            if self.substate == "rock":
+                v[4] = c.probe_rock_rate_rad_s
+                if t - self._t_rock >= c.probe_rock_s - c.probe_window_s:
+                    self._window.append(obs.wrench_pbar.copy())
+                    self._betas.append(self._beta(obs))
+                if t - self._t_rock >= c.probe_rock_s:
+                    return self._estimate_and_plan(obs)
+            return PoseIncrement(v * c.dt_s)
+        # the compensating moves
+        cmd = self._next_move(obs)
+        if self._moves is None:
+            self._enter(Stage.STAGE3, t, "insert")
+        return cmd
+
+    def _estimate_and_plan(self, obs: Observation) -> Command:
+        c = self.config
+        lo, hi = (math.radians(v) for v in c.theta_bounds_deg)
+        W = np.asarray(self._window)
+        beta = np.asarray(self._betas)
+        # the reading is in the rocked {p̄}: rotate it into hole-aligned axes by the measured β
+        f_h = wrench_pbar_from_p(W[:, 0], W[:, 2], beta)
+        W_h = W.copy()
+        W_h[:, 0], W_h[:, 2] = f_h[:, 0], f_h[:, 1]
+        try:
+            est = estimate_tilt(
+                W_h,
+                c.mu,
+                self.geometry,
+                theta_bounds_rad=(lo, hi),
+                sense=1 if c.probe_rock_rate_rad_s >= 0 else -1,
+                wedge=c.wedge,
+                fit_moment_bias=c.fit_moment_bias,
+            )
+        except EstimationError as exc:
+            return self._abort(obs, f"stage 2: estimation refused its window: {exc}")
+        self.estimate = est
+        theta_grasp = est.theta_rad - float(beta.mean())
+        self.theta_hat_rad = theta_grasp
+        self._event(
+            obs.t_s,
+            "tilt_estimate",
+            theta_rad=theta_grasp,
+            plate_tilt_rad=est.theta_rad,
+            beta_mean_rad=float(beta.mean()),
+            theta_std_rad=est.theta_std_rad,
+            delta_d_m=est.delta_d_m,
+            success=est.success,
+            message=est.message,
+            n_samples=est.n_samples,
+        )
+        if not est.success:
+            return self._abort(obs, f"stage 2: estimate failed: {est.message}")
+        self._plan_compensation(obs, theta_grasp)
+        self.substate = "compensate"
+        return self._next_move(obs)
+
+    def _plan_compensation(self, obs: Observation, theta_grasp: float) -> None:
+        """Lift, turn the plate upright about O_p̄ and centre it, return above the holes."""
+        c = self.config
+        beta_now = self._beta(obs)
+        plate = theta_grasp + beta_now  # the plate's tilt now (estimated)
+        l = self.peg_set.peg_length_m
+        T_h = self.info.T_world_h
+        T0 = self._T_cmd.copy()
+        # 1. lift along the hole axis so that the tips clear the plate through the turn
+        lift = (
+            l * (1.0 - math.cos(plate))
+            + self.peg_set.peg_radius_m * abs(math.sin(plate))
+            + c.lift_clearance_m
+        )
+        T1 = T0.copy()
+        T1[:3, 3] = T1[:3, 3] + T_h[:3, 2] * lift
+        # 2. turn by -(plate tilt) about O_p̄ (the grasp pivot) and shift O_p̄ by the statics'
+        #    offset of O_p from the contacting hole's axis
+        offset = float(root_offset_m(min(max(plate, 1e-3), 1.5), self.geometry))
+        # the turn is about the hole's Y axis (the plate tilts about it in the constrained
+        # state; {p̄}'s own Y differs from it by the out-of-plane corrections of stage 1)
+        R_h = T_h[:3, :3]
+        T2 = T1.copy()
+        T2[:3, :3] = R_h @ roty(-plate) @ R_h.T @ T1[:3, :3]
+        T2[:3, 3] = T2[:3, 3] - T_h[:3, 0] * offset
+        # 3. come down to just above the holes: O_p̄ at l + gap over the nominal hole plane
+        p_h = (self._T_h_world @ np.append(T2[:3, 3], 1.0))[:3]
+        T3 = T2.copy()
+        gap = c.return_gap_m + self._inner_extent_m * math.sin(
+            math.radians(c.return_tilt_margin_deg)
+        )
+        T3[:3, 3] = T3[:3, 3] + T_h[:3, 2] * (l + gap - p_h[2])
+        moves = [CartesianMove(a, b, c.motion) for a, b in ((T0, T1), (T1, T2), (T2, T3))]
+        self._event(obs.t_s, "compensation", lift_m=lift, turn_rad=-plate, shift_m=-offset)
+
+        def chain() -> Iterator[PoseTarget]:
+            for mv in moves:
+                yield from mv.targets(c.dt_s)
+
+        self._moves = chain()

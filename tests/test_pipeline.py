@@ -1,0 +1,56 @@
+"""The whole strategy: the demo command, episode files, determinism."""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from multipih.cli import main
+from multipih.experiment.episode import Episode
+from multipih.experiment.pipeline import draw_deviation, make_strategy, run_episode
+from multipih.geometry import load_set
+from multipih.model import SceneConfig
+from multipih.sim import SensorConfig, Sim, SimConfig
+
+
+def test_demo_runs_a_full_three_stage_episode(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    code = main(["demo", "--seed", "0", "--out", str(tmp_path)])
+    out = capsys.readouterr().out
+    result = json.loads(out.strip().splitlines()[-1])
+    for key in ("success", "theta_true_deg", "theta_est_deg", "total_time_s", "episode_path"):
+        assert key in result
+    assert result["success"] is True and code == 0, out
+    assert abs(result["theta_est_deg"] - result["theta_true_deg"]) < 3.0
+    ep = Episode.load(result["episode_path"])
+    names = [s["name"] for s in ep.meta["stages"]]
+    assert names[:3] == ["stage1", "stage2", "stage3"]
+    kinds = {e["kind"] for e in ep.meta["events"]}
+    assert {"stage", "constrained_state", "tare", "tilt_estimate", "compensation"} <= kinds
+    assert ep.meta["seed"] == 0 and ep.meta["set"]["name"] == "Q1"
+    assert ep.meta["deviation"]["grasp_tilt_rad"] == pytest.approx(
+        math.radians(result["theta_true_deg"])
+    )
+    s3 = ep["stage"] == ep.meta["stage_names"].index("stage3")
+    assert np.isfinite(ep["s_p"][s3][1:]).all() and set(np.unique(ep["branch"][s3][1:])) <= {0, 1}
+
+
+def test_same_seed_same_episode() -> None:
+    peg_set = load_set("Q1")
+    runs = []
+    for _ in range(2):
+        sim = Sim(peg_set, SceneConfig(drive="wrist"), SimConfig(time_limit_s=12.0), SensorConfig())
+        dev = draw_deviation(peg_set, np.random.default_rng(5))
+        row, ep = run_episode(sim, make_strategy(sim, seed=5), seed=5, deviation=dev)
+        assert ep is not None
+        runs.append((row, ep))
+    (r0, e0), (r1, e1) = runs
+    assert r0["outcome"] == r1["outcome"] and r0["total_time_s"] == r1["total_time_s"]
+    for key in ("wrench_pbar", "q", "command", "stage", "gt_depth_m"):
+        np.testing.assert_array_equal(e0[key], e1[key])
+    assert e0.meta["events"] == e1.meta["events"]

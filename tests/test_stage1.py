@@ -1,0 +1,145 @@
+"""Stage 1: the contact adjustment controller on a small generated set, and its scoring."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from multipih.control.contact_adjustment import (
+    ContactAdjustmentConfig,
+    ContactAdjustmentController,
+    Phase,
+    pivot_increment,
+)
+from multipih.exceptions import ConfigError
+from multipih.experiment.stage1 import (
+    Stage1Criteria,
+    _hull_contacts,
+    check_truth,
+    out_of_plane_angles_rad,
+    start_position_h_m,
+    summarise,
+)
+from multipih.geometry import PegHoleSet
+from multipih.geometry.transforms import make_T, rotx, roty, rotz, so3_exp
+from multipih.model import SceneConfig
+from multipih.sim import InitialDeviation, SensorConfig, Sim, SimConfig
+
+
+@pytest.fixture(scope="session")
+def tiny_set() -> PegHoleSet:
+    """Three pegs, 0.1 mm radial clearance, 20 mm long: small and fast to simulate."""
+    return PegHoleSet(
+        name="tiny3",
+        peg_diameter_mm=9.9,
+        hole_diameter_mm=10.1,
+        peg_length_mm=20.0,
+        hole_depth_mm=24.0,
+        layout_mm=((-10.0, 0.0), (10.0, 0.0), (0.0, 15.0)),
+        peg_plate_radius_mm=25.0,
+        peg_plate_thickness_mm=6.0,
+        hole_plate_radius_mm=32.0,
+        friction=0.39,
+        density_kg_m3=2700.0,
+    )
+
+
+@pytest.fixture(scope="session")
+def tiny_sim(tiny_set: PegHoleSet) -> Sim:
+    return Sim(tiny_set, SceneConfig(drive="wrist"), SimConfig(time_limit_s=35.0), SensorConfig())
+
+
+def test_controller_converges_from_a_one_peg_contact(tiny_sim: Sim, tiny_set: PegHoleSet) -> None:
+    """θ = 40°, 3° out-of-plane grasp error about X_p: one hull peg lands first; the
+    controller declares the constrained state and the truth agrees."""
+    th, ex = math.radians(40.0), math.radians(3.0)
+    dev = InitialDeviation(
+        grasp_tilt_rad=th,
+        grasp_rot_x_rad=ex,
+        start_h_m=start_position_h_m(tiny_set, th, ex, 0.0, 1e-3),
+    )
+    ctl = ContactAdjustmentController(ContactAdjustmentConfig(), tiny_sim.info.T_world_h)
+    obs = tiny_sim.reset(0, dev)
+    ctl.reset(obs)
+    pair = tiny_sim.info.pair
+    first_contact = None
+    while not tiny_sim.done and obs.t_s < 30.0 and not ctl.reached:
+        obs = tiny_sim.step(ctl.step(obs))
+        if first_contact is None and ctl.phase is not Phase.APPROACH:
+            first_contact = _hull_contacts(tiny_sim.ground_truth(with_contacts=True), pair)
+    assert first_contact == 1, "the start should put only one hull peg in contact"
+    assert ctl.reached, f"not declared; phases {ctl.phase_log}, outcome {tiny_sim.outcome}"
+    chk = check_truth(tiny_sim.ground_truth(with_contacts=True), tiny_set, pair, Stage1Criteria())
+    assert chk.ok, chk
+    assert abs(chk.angle_x_deg) < 0.3 and abs(chk.angle_z_deg) < 0.3
+    assert chk.lateral_mm < 0.1
+    assert [p for _, p in ctl.phase_log][:2] == ["seat", "align"]
+
+
+def test_pivot_increment_keeps_the_pivot_where_it_is_told() -> None:
+    c = np.array([0.02, -0.01, -0.035])
+    v = np.array([1e-3, 0.0, -2e-3, 0.05, 0.0, -0.08])
+    dt = 0.002
+    d = pivot_increment(c, v, dt)
+    T = make_T(so3_exp(d[3:]), d[:3])
+    c_new = T[:3, :3] @ c + T[:3, 3]
+    np.testing.assert_allclose(c_new, c + v[:3] * dt, atol=1e-15)
+    np.testing.assert_allclose(d[3:], v[3:] * dt)
+
+
+def test_out_of_plane_angles_invert_the_grasp_error_order() -> None:
+    b, a, c = 0.7, -0.04, 0.03
+    got = out_of_plane_angles_rad(roty(b) @ rotx(a) @ rotz(c))
+    np.testing.assert_allclose(got, (b, a, c), atol=1e-12)
+
+
+def test_start_puts_the_lowest_hull_rim_point_at_the_gap(tiny_set: PegHoleSet) -> None:
+    th = math.radians(30.0)
+    x0, y0, z0 = start_position_h_m(tiny_set, th, 0.0, 0.0, 1e-3)
+    l, r, R = tiny_set.peg_length_m, tiny_set.peg_radius_m, tiny_set.hole_radius_m
+    assert x0 == pytest.approx(l * math.sin(th) - (R - r * math.cos(th)))
+    assert y0 == 0.0
+    # aligned pegs: the lowest rim point is r·sin θ below the tip centre
+    assert z0 == pytest.approx(l * math.cos(th) + r * math.sin(th) + 1e-3, abs=1e-7)
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "match"),
+    [
+        ({"pivot": "tip"}, "pivot: expected one of"),
+        ({"press_down_n": 0.5}, "contact_force_n: expected a value < press_down_n"),
+        ({"press_out_n": -1.0}, r"press_out_n: expected a value in \[0.0, 30.0\]"),
+        ({"hold_s": 0.0}, "hold_s: expected a value > 0"),
+        ({"damping_lin_ns_m": 1e5}, r"\(D/M\)·dt"),
+    ],
+)
+def test_bad_controller_config_names_the_field(kwargs: dict, match: str) -> None:
+    with pytest.raises(ConfigError, match=match):
+        ContactAdjustmentConfig(**kwargs)
+
+
+def test_controller_refuses_a_bad_hole_frame() -> None:
+    with pytest.raises(ConfigError, match="T_world_h"):
+        ContactAdjustmentController(ContactAdjustmentConfig(), np.eye(3))
+
+
+def test_summary_counts_false_reached_separately() -> None:
+    results = [
+        {"reason": "ok", "declared": True, "t_reached_s": 3.0, "peak_force_n": 9.0,
+         "final": {"ok": True}},
+        {"reason": "ok", "declared": True, "t_reached_s": 5.0, "peak_force_n": 7.0,
+         "final": {"ok": True}},
+        {"reason": "false_reached", "declared": True, "t_reached_s": 4.0, "peak_force_n": 8.0,
+         "final": {"ok": False}},
+        {"reason": "not_declared", "declared": False, "t_reached_s": None, "peak_force_n": 6.0,
+         "final": {"ok": False}},
+    ]
+    s = summarise(results)
+    assert s["n_trials"] == 4
+    assert s["success_rate"] == 0.5
+    assert s["false_reached_rate"] == 0.25
+    assert s["declaration_agreement_rate"] == 0.75
+    assert s["time_mean_s"] == 4.0 and s["time_min_s"] == 3.0
+    assert s["peak_force_n"] == 9.0
