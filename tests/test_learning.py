@@ -455,6 +455,21 @@ def test_compliant_set_is_the_cluster_nearest_the_origin() -> None:
     np.testing.assert_array_equal(groups.mask, [0, 0, 1, 1, 1, 0, 0])
 
 
+def test_prior_weighting_keeps_a_tiny_outlier_from_setting_the_scale() -> None:
+    base = symmetric_model()
+    # an eighth component far out in f_x with a negligible prior (a transient in the data)
+    means = np.vstack([base.means, [40.0, 5.0, 2.0, 0.5]])
+    w = np.append(np.full(7, (1 - 1e-4) / 7), 1e-4)
+    model = GaussianMixtureModel(w, means, np.stack([np.eye(4) * 0.1] * 8))
+    plain = select_compliant_set(model, GroupingConfig(standardize=True))
+    weighted = select_compliant_set(model, GroupingConfig(standardize=True, weight_by_prior=True))
+    assert weighted.S.tolist() == [2, 3, 4]
+    assert plain.S.tolist() != [2, 3, 4]  # the outlier stretches the scale: all centres lump
+    # uniform priors: weighting changes nothing
+    same = select_compliant_set(base, GroupingConfig(weight_by_prior=True))
+    assert same.S.tolist() == select_compliant_set(base).S.tolist()
+
+
 def test_compliant_set_reproduces_table_ii_of_the_paper() -> None:
     model = GaussianMixtureModel(
         TABLE_II_PRIORS / TABLE_II_PRIORS.sum(), TABLE_II_MEANS, np.stack([np.eye(4)] * 7)

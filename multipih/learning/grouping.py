@@ -14,6 +14,11 @@ Rule, precisely:
    0), so that newtons and rad/s weigh alike. A group with both the smallest |μ^j_fx| and the
    smallest |μ^j_ωy| always minimises this norm (``unanimous`` is then True); the norm only
    arbitrates when the two criteria disagree.
+With ``weight_by_prior=True`` every centre counts with its prior π_k: K-means minimises the
+prior-weighted inertia, σ_d is the prior-weighted spread, and a group's centroid is the
+prior-weighted mean of its centres — so that components EM fitted to a handful of transient
+samples (π_k ~ 1e-4) neither pull a K-means centre nor stretch the scale.
+
 4. Ties go to the lowest group label; labels are renumbered so that groups appear in order of
    their first component.
 
@@ -48,6 +53,7 @@ class GroupingConfig:
         standardize: Run K-means on per-dimension standardised centres instead of raw ones.
         seed: K-means random seed.
         n_init: K-means restarts.
+        weight_by_prior: Weigh each centre by its prior π_k (see the module docstring).
     """
 
     n_groups: int = 3
@@ -55,6 +61,7 @@ class GroupingConfig:
     standardize: bool = False
     seed: int = 0
     n_init: int = 10
+    weight_by_prior: bool = False
 
     def __post_init__(self) -> None:
         if not _is_int(self.n_groups) or self.n_groups < 1:
@@ -69,6 +76,8 @@ class GroupingConfig:
             raise ConfigError(
                 f"criterion_dims: expected a non-empty tuple of distinct ints >= 0, got {dims!r}"
             )
+        if not isinstance(self.weight_by_prior, bool):
+            raise ConfigError(f"weight_by_prior: expected a bool, got {self.weight_by_prior!r}")
         if not isinstance(self.standardize, bool):
             raise ConfigError(f"standardize: expected a bool, got {self.standardize!r}")
         if not _is_int(self.seed) or self.seed < 0:
@@ -135,24 +144,29 @@ def select_compliant_set(
         raise ConfigError(
             f"criterion_dims: expected indices in [0, {d - 1}] for a {d}-D model, got {dims}"
         )
-    spread = mu.std(axis=0)
+    if cfg.weight_by_prior and float(model.weights.sum()) > 0.0:
+        wts = model.weights / model.weights.sum()
+    else:
+        wts = np.full(k, 1.0 / k)
+    centre = wts @ mu
+    spread = np.sqrt(wts @ (mu - centre) ** 2)
     spread = np.where(spread > 0.0, spread, 1.0)
     if k <= cfg.n_groups:
         raw = np.arange(k)
     else:
-        z = (mu - mu.mean(axis=0)) / spread if cfg.standardize else mu
+        z = (mu - centre) / spread if cfg.standardize else mu
         km = KMeans(n_clusters=cfg.n_groups, n_init=cfg.n_init, random_state=cfg.seed)
         with warnings.catch_warnings():
             # Fewer distinct centres than groups: K-means says so; the labels are still valid.
             warnings.simplefilter("ignore")
-            raw = km.fit_predict(z)
+            raw = km.fit_predict(z, sample_weight=wts if cfg.weight_by_prior else None)
     # Renumber groups in order of first appearance, dropping empty ones.
     _, first = np.unique(raw, return_index=True)
     order = raw[np.sort(first)]
     remap = {int(g): i for i, g in enumerate(order)}
     labels = np.array([remap[int(g)] for g in raw], dtype=np.int64)
     n_groups = len(order)
-    centroids = np.stack([mu[labels == j].mean(axis=0) for j in range(n_groups)])
+    centroids = np.stack([_group_mean(mu, wts, labels == j) for j in range(n_groups)])
     crit = centroids[:, dims] / spread[dims]
     scores = np.sqrt(np.sum(crit * crit, axis=1))
     chosen = int(scores.argmin())
@@ -171,6 +185,15 @@ def select_compliant_set(
         mask=mask,
         unanimous=unanimous,
     )
+
+
+def _group_mean(mu: np.ndarray, wts: np.ndarray, sel: np.ndarray) -> np.ndarray:
+    w = wts[sel]
+    if float(w.sum()) <= 0.0:
+        out: np.ndarray = mu[sel].mean(axis=0)
+        return out
+    res: np.ndarray = (w @ mu[sel]) / w.sum()
+    return res
 
 
 def s_p(h: Any, S: Any) -> Any:

@@ -1,0 +1,474 @@
+"""Stage-3 demonstrations by a scripted teacher, their file format, and the stage-3 start state.
+
+**The teacher** may use ground truth (it plays the person with the teaching handle): each step it
+reads the true residual tilt θ of the peg frame in the hole frame (about Y_h) and commands the
+rotation rate about Y_p̄
+
+    ω_y = −sign(θ) · min(rate(t), gain·|θ|) + tremor,
+
+once the pegs touch (f_z ≥ 1 N), with a per-demonstration rate (wandering slowly by
+±``rate_wobble``) and gain and a low-passed tremor (human-like variation, seeded): a steady
+turn while |θ| is large (contact mode 1) and a slowing, proportional approach below
+|θ| ≈ rate/gain ≈ 1–2° (mode 2). Everything else is the insertion controller's own loop
+(PD force control to 5 N on z, impedance on x, y, α, γ, the same rotation pivot), run through
+:meth:`~multipih.control.insertion.InsertionController.step_with_omega` — so the demonstrations
+see the wrench the controller will see. Three patterns (the paper's): ``large_pos`` (θ0 in
+[+6°, +10°], contact mode 1 on the hull pair's side), ``large_neg`` (θ0 in [−10°, −6°], contact
+mode 1 on the other side) and ``small`` (|θ0| ≤ 1.5°, mode 2, compliant insertion).
+
+**The start state** (:func:`stage3_start`): after stage 2 the commanded {p̄} is aligned with the
+nominal hole frame, the peg plate sits on the tool with the residual tilt θ (the grasp error
+``InitialDeviation.grasp_tilt_rad``; θ > 0 lifts the inner pegs), and the rotation pivot of the
+tilted plate (:func:`pivot_pbar_m`, the peg tips' centroid by default) is above its aligned
+position, off by ``offset_x_m`` along X_p (in the equivalent plane), with the lowest point of
+any peg ``gap_m`` above the hole plate. The controller's z loop then brings the pegs into
+contact.
+
+**File format** (``.npz``, :func:`save_demos` / :func:`load_demos`), version 1:
+
+==================  ==========  =============================================================
+key                 shape       meaning
+==================  ==========  =============================================================
+``format``          ()          the string ``"multipih.demos"``
+``version``         ()          1
+``set_name``        ()          peg-hole set (e.g. ``"Q1"``)
+``drive``           ()          ``"wrist"`` or ``"ur5e"``
+``chamfer_mm``      ()          the hole-entry chamfer of the set as simulated [mm]
+``n_segments``      ()          boxes per hole ring in the simulated scene
+``pivot_pbar_m``    (3,)        the rotation pivot in {p̄} [m]
+``columns``         (4,)        ``["f_x", "f_z", "m_y", "omega_y"]``
+``xi``              (n, 4)      ξ per step: reading f_x, f_z [N], m_y [N·m], command ω_y [rad/s]
+``t_s``             (n,)        time of each step [s]
+``demo``            (n,)        demonstration index of each step (0..m−1, non-decreasing)
+``wrench_pbar``     (n, 6)      the full reading per step
+``theta_true_rad``  (n,)        ground-truth tilt per step (the teacher's input)
+``depth_min_m``     (n,)        smallest peg depth per step [m]
+``pattern``         (m,)        pattern of each demonstration
+``theta0_rad``      (m,)        initial tilt of each demonstration
+``offset_x_m``      (m,)        initial offset of each demonstration
+``seed``            (m,)        seed of each demonstration
+``success``         (m,)        whether each ended with every peg in
+``duration_s``      (m,)        its length [s]
+==================  ==========  =============================================================
+
+A truncated file, a foreign file, a missing key or a wrong shape raises
+:class:`~multipih.exceptions.DataFormatError` naming the file and the problem.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import zipfile
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from multipih._validate import check_positive
+from multipih.control.insertion import InsertionConfig, InsertionController
+from multipih.exceptions import ConfigError, DataFormatError
+from multipih.geometry import PegHoleSet
+from multipih.geometry.derived import equivalent_plane
+from multipih.model import SceneConfig
+from multipih.sim import InitialDeviation, SensorConfig, Sim, SimConfig
+
+__all__ = [
+    "COLUMNS",
+    "DEMO_FORMAT_TAG",
+    "DEMO_FORMAT_VERSION",
+    "PATTERNS",
+    "PIVOTS",
+    "DemoSet",
+    "TeacherConfig",
+    "insertion_config",
+    "load_demos",
+    "pivot_pbar_m",
+    "record_demos",
+    "save_demos",
+    "stage3_start",
+    "true_tilt_rad",
+]
+
+DEMO_FORMAT_TAG = "multipih.demos"
+DEMO_FORMAT_VERSION = 1
+COLUMNS = ("f_x", "f_z", "m_y", "omega_y")
+PATTERNS = ("large_pos", "large_neg", "small")
+
+
+PIVOTS = ("tips_centroid", "hull_tips")
+
+
+def pivot_pbar_m(peg_set: PegHoleSet, kind: str = "tips_centroid") -> tuple[float, float, float]:
+    """The rotation pivot in {p̄} from CAD geometry [m].
+
+    ``"tips_centroid"`` (the default): the centroid of the peg tips, (x̄, 0, −l) with x̄ the
+    layout's mean X_p (x̄ < 0, inside the hull edge; the layout's mean Y_p is near 0 and is
+    ignored to keep the pivot in the equivalent plane). Contacts on the hull pair's side (θ > 0)
+    and on the far side (θ < 0) then have moments of opposite signs about it, and a turn about it
+    does not drag the pegs' tips as a whole sideways. ``"hull_tips"``: the hull pair's tip
+    midpoint (0, 0, −l), the axis of the SIMNOTES constant-rate runs; the contacts of θ > 0 pass
+    through it, so the impedance sees almost no moment there.
+    """
+    if kind == "hull_tips":
+        return (0.0, 0.0, -peg_set.peg_length_m)
+    if kind != "tips_centroid":
+        raise ConfigError(f"pivot: expected one of {list(PIVOTS)}, got {kind!r}")
+    lay = equivalent_plane(peg_set).layout_p_m(peg_set)
+    return (float(lay[:, 0].mean()), 0.0, -peg_set.peg_length_m)
+
+
+def insertion_config(
+    peg_set: PegHoleSet, method: str = "E", seed: int = 0, pivot: str = "tips_centroid"
+) -> InsertionConfig:
+    """The stage-3 controller settings used by the demonstrations and by Table III."""
+    return InsertionConfig(
+        method=method,
+        seed=seed,
+        pivot_pbar_m=pivot_pbar_m(peg_set, pivot),
+        slide_until_m=max(peg_set.peg_length_m - 0.004, 0.004),
+    )
+
+
+def stage3_start(
+    peg_set: PegHoleSet,
+    tilt_rad: float,
+    offset_x_m: float,
+    gap_m: float = 5e-4,
+    pivot: str = "tips_centroid",
+) -> InitialDeviation:
+    """The state after stage 2 (see the module docstring): the pivot point of the tilted plate
+    sits over its aligned position, off by ``offset_x_m`` along X_p."""
+    ep = equivalent_plane(peg_set)
+    lay = ep.layout_p_m(peg_set)
+    length, r = peg_set.peg_length_m, peg_set.peg_radius_m
+    c, s = math.cos(tilt_rad), math.sin(tilt_rad)
+    R_y = np.array([[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]])
+    tips = (lay + np.array([0.0, 0.0, -length])) @ R_y.T
+    lowest = float(tips[:, 2].min()) - r * abs(s)
+    pc = np.array(pivot_pbar_m(peg_set, pivot))
+    x0 = float(pc[0] - (R_y @ pc)[0]) + offset_x_m
+    return InitialDeviation(grasp_tilt_rad=float(tilt_rad), start_h_m=(x0, 0.0, -lowest + gap_m))
+
+
+def true_tilt_rad(T_h_p: np.ndarray) -> float:
+    """The peg frame's rotation about Y_h in the hole frame (ground truth) [rad]."""
+    return math.atan2(float(T_h_p[0, 2]), float(T_h_p[2, 2]))
+
+
+@dataclass(frozen=True)
+class TeacherConfig:
+    """The scripted teacher's habits and the demonstration set.
+
+    Attributes:
+        n_per_pattern: demonstrations per pattern.
+        rate_deg_s: range of the per-demonstration turning rate [°/s].
+        rate_wobble: relative amplitude of the rate's slow wander (period 3-6 s).
+        gain_per_s: range of the per-demonstration proportional gain near alignment [1/s].
+        tremor_deg_s: standard deviation of the tremor on ω_y [°/s].
+        tremor_tau_s: time constant of the tremor's low-pass [s].
+        large_deg: |θ0| range of the large patterns [°].
+        small_deg: |θ0| bound of the small pattern [°].
+        offset_mm: |offset| bound along X_p of the demonstrations' starts [mm].
+        time_limit_s: length limit of one demonstration [s].
+        record_every: keep every n-th step.
+        contact_force_n: the teacher starts turning once the reading f_z reaches this [N].
+    """
+
+    n_per_pattern: int = 4
+    rate_deg_s: tuple[float, float] = (0.8, 1.2)
+    gain_per_s: tuple[float, float] = (0.6, 1.0)
+    rate_wobble: float = 0.2
+    tremor_deg_s: float = 0.1
+    tremor_tau_s: float = 0.2
+    large_deg: tuple[float, float] = (6.0, 10.0)
+    small_deg: float = 1.5
+    offset_mm: float = 0.3
+    time_limit_s: float = 30.0
+    record_every: int = 5
+    contact_force_n: float = 1.0
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.n_per_pattern, int) or self.n_per_pattern < 1:
+            raise ConfigError(f"n_per_pattern: expected an int >= 1, got {self.n_per_pattern!r}")
+        for name in ("rate_deg_s", "gain_per_s", "large_deg"):
+            lo, hi = getattr(self, name)
+            if not 0 < lo <= hi:
+                raise ConfigError(f"{name}: expected 0 < low <= high, got {(lo, hi)!r}")
+        for name in ("small_deg", "time_limit_s", "tremor_tau_s", "contact_force_n"):
+            check_positive(name, getattr(self, name))
+        if not 0 <= self.rate_wobble < 1:
+            raise ConfigError(f"rate_wobble: expected a value in [0, 1), got {self.rate_wobble!r}")
+        if self.tremor_deg_s < 0 or self.offset_mm < 0:
+            raise ConfigError(
+                f"tremor_deg_s, offset_mm: expected >= 0, got {self.tremor_deg_s}, {self.offset_mm}"
+            )
+        if not isinstance(self.record_every, int) or self.record_every < 1:
+            raise ConfigError(f"record_every: expected an int >= 1, got {self.record_every!r}")
+
+
+@dataclass(frozen=True, eq=False)
+class DemoSet:
+    """Demonstrations of one set (the arrays of the file format; see the module docstring)."""
+
+    set_name: str
+    drive: str
+    chamfer_mm: float
+    n_segments: int
+    pivot_pbar_m: tuple[float, float, float]
+    xi: np.ndarray
+    t_s: np.ndarray
+    demo: np.ndarray
+    wrench_pbar: np.ndarray
+    theta_true_rad: np.ndarray
+    depth_min_m: np.ndarray
+    pattern: np.ndarray
+    theta0_rad: np.ndarray
+    offset_x_m: np.ndarray
+    seed: np.ndarray
+    success: np.ndarray
+    duration_s: np.ndarray
+    columns: tuple[str, ...] = field(default=COLUMNS)
+
+    def __post_init__(self) -> None:
+        _check_shapes(self.__dict__, "DemoSet", ConfigError)
+
+    @property
+    def n_demos(self) -> int:
+        return int(self.pattern.shape[0])
+
+
+_PER_STEP = {
+    "xi": 4,
+    "t_s": None,
+    "demo": None,
+    "wrench_pbar": 6,
+    "theta_true_rad": None,
+    "depth_min_m": None,
+}
+_PER_DEMO = ("pattern", "theta0_rad", "offset_x_m", "seed", "success", "duration_s")
+
+
+def _check_shapes(d: dict[str, Any], where: str, err: type[Exception]) -> None:
+    xi = np.asarray(d["xi"])
+    if xi.ndim != 2 or xi.shape[1] != 4:
+        raise err(f"{where}: xi: expected shape (n, 4), got {xi.shape}")
+    n = xi.shape[0]
+    for k, width in _PER_STEP.items():
+        a = np.asarray(d[k])
+        want = (n,) if width is None else (n, width)
+        if a.shape != want:
+            raise err(f"{where}: {k}: expected shape {want}, got {a.shape}")
+    m = np.asarray(d["pattern"]).shape
+    if len(m) != 1:
+        raise err(f"{where}: pattern: expected shape (m,), got {m}")
+    for k in _PER_DEMO:
+        a = np.asarray(d[k])
+        if a.shape != m:
+            raise err(f"{where}: {k}: expected shape {m}, got {a.shape}")
+    demo = np.asarray(d["demo"])
+    if n and (demo.min() < 0 or demo.max() >= m[0] or np.any(np.diff(demo) < 0)):
+        raise err(f"{where}: demo: expected non-decreasing indices in [0, {m[0] - 1}]")
+    if not np.all(np.isfinite(xi)):
+        raise err(f"{where}: xi: expected finite values")
+
+
+def save_demos(demos: DemoSet, path: str | os.PathLike[str]) -> Path:
+    """Write a :class:`DemoSet` in the documented ``.npz`` format."""
+    p = Path(path)
+    arrays = {k: np.asarray(getattr(demos, k)) for k in (*_PER_STEP, *_PER_DEMO)}
+    arrays["pattern"] = np.asarray(demos.pattern, dtype=str)
+    with open(p, "wb") as f:
+        np.savez_compressed(
+            f,
+            format=np.array(DEMO_FORMAT_TAG),
+            version=np.array(DEMO_FORMAT_VERSION),
+            set_name=np.array(demos.set_name),
+            drive=np.array(demos.drive),
+            chamfer_mm=np.array(float(demos.chamfer_mm)),
+            n_segments=np.array(int(demos.n_segments)),
+            pivot_pbar_m=np.asarray(demos.pivot_pbar_m, dtype=float),
+            columns=np.array(COLUMNS),
+            **arrays,  # type: ignore[arg-type]
+        )
+    return p
+
+
+def load_demos(path: str | os.PathLike[str]) -> DemoSet:
+    """Read a file written by :func:`save_demos`.
+
+    Raises:
+        DataFormatError: If the file is missing, truncated, foreign, of another version, lacks a
+            key or has an array of the wrong shape.
+    """
+    p = Path(path)
+    need = (
+        "version",
+        "set_name",
+        "drive",
+        "chamfer_mm",
+        "n_segments",
+        "pivot_pbar_m",
+        "columns",
+        *_PER_STEP,
+        *_PER_DEMO,
+    )
+    try:
+        with open(p, "rb") as fh:
+            data = np.load(fh, allow_pickle=False)
+            if not isinstance(data, np.lib.npyio.NpzFile):
+                raise DataFormatError(f"{p}: a single .npy array, not a demonstrations file")
+            with data:
+                files = set(data.files)
+                if "format" not in files or str(data["format"][()]) != DEMO_FORMAT_TAG:
+                    raise DataFormatError(
+                        f"{p}: not a multipih demonstrations file (expected format "
+                        f"{DEMO_FORMAT_TAG!r}; keys: {sorted(files)})"
+                    )
+                missing = [k for k in need if k not in files]
+                if missing:
+                    raise DataFormatError(f"{p}: missing key(s) {missing}")
+                version = int(data["version"][()])
+                if version != DEMO_FORMAT_VERSION:
+                    raise DataFormatError(
+                        f"{p}: unsupported demonstrations version {version} "
+                        f"(expected {DEMO_FORMAT_VERSION})"
+                    )
+                d = {k: data[k] for k in need}
+    except DataFormatError:
+        raise
+    except FileNotFoundError:
+        raise DataFormatError(f"{p}: no such file") from None
+    except (zipfile.BadZipFile, EOFError, OSError, ValueError, KeyError, TypeError) as exc:
+        raise DataFormatError(f"{p}: truncated or not an .npz file ({exc})") from None
+    cols = tuple(str(c) for c in d["columns"])
+    if cols != COLUMNS:
+        raise DataFormatError(f"{p}: columns: expected {list(COLUMNS)}, got {list(cols)}")
+    _check_shapes(d, str(p), DataFormatError)
+    if d["pivot_pbar_m"].shape != (3,):
+        raise DataFormatError(
+            f"{p}: pivot_pbar_m: expected shape (3,), got {d['pivot_pbar_m'].shape}"
+        )
+    return DemoSet(
+        set_name=str(d["set_name"][()]),
+        drive=str(d["drive"][()]),
+        chamfer_mm=float(d["chamfer_mm"][()]),
+        n_segments=int(d["n_segments"][()]),
+        pivot_pbar_m=tuple(float(v) for v in d["pivot_pbar_m"]),  # type: ignore[arg-type]
+        xi=d["xi"].astype(float),
+        t_s=d["t_s"].astype(float),
+        demo=d["demo"].astype(np.int64),
+        wrench_pbar=d["wrench_pbar"].astype(float),
+        theta_true_rad=d["theta_true_rad"].astype(float),
+        depth_min_m=d["depth_min_m"].astype(float),
+        pattern=d["pattern"].astype(str),
+        theta0_rad=d["theta0_rad"].astype(float),
+        offset_x_m=d["offset_x_m"].astype(float),
+        seed=d["seed"].astype(np.int64),
+        success=d["success"].astype(bool),
+        duration_s=d["duration_s"].astype(float),
+    )
+
+
+def _one_demo(
+    sim: Sim, peg_set: PegHoleSet, teacher: TeacherConfig, pattern: str, seed: int
+) -> dict[str, Any]:
+    rng = np.random.default_rng(seed)
+    lo, hi = teacher.large_deg
+    if pattern == "large_pos":
+        theta0 = math.radians(rng.uniform(lo, hi))
+    elif pattern == "large_neg":
+        theta0 = -math.radians(rng.uniform(lo, hi))
+    else:
+        theta0 = math.radians(rng.uniform(-teacher.small_deg, teacher.small_deg))
+    offset = rng.uniform(-teacher.offset_mm, teacher.offset_mm) * 1e-3
+    rate0 = math.radians(rng.uniform(*teacher.rate_deg_s))
+    wobble_w = 2 * math.pi / rng.uniform(3.0, 6.0)
+    wobble_ph = rng.uniform(0, 2 * math.pi)
+    gain = rng.uniform(*teacher.gain_per_s)
+    sigma = math.radians(teacher.tremor_deg_s)
+    obs = sim.reset(seed=seed, deviation=stage3_start(peg_set, theta0, offset))
+    ctrl = InsertionController(insertion_config(peg_set, "A", seed))
+    ctrl.reset(obs)
+    a = sim.dt_s / teacher.tremor_tau_s
+    tremor = 0.0
+    touched = False
+    rows: list[tuple[Any, ...]] = []
+    k = 0
+    while not sim.done:
+        gt = sim.ground_truth()
+        theta = true_tilt_rad(gt.T_h_p)
+        tremor += a * (sigma * math.sqrt(2.0 / a) * rng.standard_normal() - tremor)
+        rate = rate0 * (1.0 + teacher.rate_wobble * math.sin(wobble_w * obs.t_s + wobble_ph))
+        touched = touched or float(obs.wrench_pbar[2]) >= teacher.contact_force_n
+        if touched:  # like a person: first make contact, then turn
+            omega = -math.copysign(min(rate, gain * abs(theta)), theta) + tremor
+        else:
+            omega = 0.0
+        if k % teacher.record_every == 0:
+            w = obs.wrench_pbar
+            rows.append((obs.t_s, w.copy(), omega, theta, float(gt.peg_depth_m.min())))
+        obs = sim.step(ctrl.step_with_omega(obs, omega))
+        k += 1
+    t = np.array([r[0] for r in rows])
+    w6 = np.array([r[1] for r in rows])
+    om = np.array([r[2] for r in rows])
+    return {
+        "t_s": t,
+        "wrench_pbar": w6,
+        "xi": np.column_stack([w6[:, 0], w6[:, 2], w6[:, 4], om]),
+        "theta_true_rad": np.array([r[3] for r in rows]),
+        "depth_min_m": np.array([r[4] for r in rows]),
+        "theta0_rad": theta0,
+        "offset_x_m": offset,
+        "success": sim.outcome.success,
+        "duration_s": sim.outcome.t_s,
+    }
+
+
+def record_demos(
+    peg_set: PegHoleSet,
+    teacher: TeacherConfig | None = None,
+    *,
+    drive: str = "wrist",
+    seed: int = 0,
+    sensor: SensorConfig | None = None,
+    n_segments: int = 16,
+) -> DemoSet:
+    """Run the teacher's demonstrations of every pattern on one set (seeded)."""
+    tc = teacher or TeacherConfig()
+    sim = Sim(
+        peg_set,
+        SceneConfig(drive=drive, n_segments=n_segments),
+        SimConfig(time_limit_s=tc.time_limit_s),
+        sensor or SensorConfig(),
+    )
+    seeds = np.random.SeedSequence(seed).generate_state(len(PATTERNS) * tc.n_per_pattern)
+    per: list[dict[str, Any]] = []
+    pats: list[str] = []
+    i = 0
+    for pattern in PATTERNS:
+        for _ in range(tc.n_per_pattern):
+            rec = _one_demo(sim, peg_set, tc, pattern, int(seeds[i]))
+            rec["seed"] = int(seeds[i])
+            per.append(rec)
+            pats.append(pattern)
+            i += 1
+    cat = {k: np.concatenate([r[k] for r in per]) for k in _PER_STEP if k != "demo"}
+    demo_idx = np.concatenate([np.full(r["t_s"].shape[0], j) for j, r in enumerate(per)])
+    return DemoSet(
+        set_name=peg_set.name,
+        drive=drive,
+        chamfer_mm=float(peg_set.chamfer_mm),
+        n_segments=int(n_segments),
+        pivot_pbar_m=pivot_pbar_m(peg_set),
+        demo=demo_idx.astype(np.int64),
+        pattern=np.array(pats),
+        theta0_rad=np.array([r["theta0_rad"] for r in per]),
+        offset_x_m=np.array([r["offset_x_m"] for r in per]),
+        seed=np.array([r["seed"] for r in per], dtype=np.int64),
+        success=np.array([r["success"] for r in per], dtype=bool),
+        duration_s=np.array([r["duration_s"] for r in per]),
+        **cat,  # type: ignore[arg-type]
+    )

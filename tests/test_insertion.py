@@ -1,0 +1,192 @@
+"""Tests for the stage-3 insertion controller (Algorithm 1) and its baselines A–E."""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import numpy as np
+import pytest
+
+from multipih.control.insertion import (
+    BRANCH_GMR,
+    BRANCH_IMC,
+    BRANCH_SAMPLE,
+    BRANCH_TEACHER,
+    METHODS,
+    InsertionConfig,
+    InsertionController,
+)
+from multipih.exceptions import ConfigError
+from multipih.experiment.demonstrations import insertion_config, stage3_start
+from multipih.geometry import load_set
+from multipih.model import SceneConfig
+from multipih.sim import SensorConfig, Sim, SimConfig
+from multipih.sim.types import Observation
+
+
+class StubRegressor:
+    """ω_y = a·f_x, responsibilities from a logistic in m_y (K = 2, S = {0})."""
+
+    def __init__(self, a: float = -0.01) -> None:
+        self.a = a
+        self.calls = 0
+
+    def predict(self, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        self.calls += 1
+        h0 = 1.0 / (1.0 + math.exp(-50.0 * float(x[2])))
+        return np.array([self.a * float(x[0])]), np.array([h0, 1.0 - h0])
+
+    def sample_conditional(self, x: np.ndarray, rng: np.random.Generator) -> np.ndarray:
+        return self.predict(x)[0] + 0.001 * rng.standard_normal(1)
+
+
+def _observations(n: int, seed: int = 0) -> list[Observation]:
+    rng = np.random.default_rng(seed)
+    T = np.eye(4)
+    return [
+        Observation(
+            t_s=0.002 * i,
+            wrench_pbar=np.array(
+                [rng.normal(), 0.1 * rng.normal(), 5 + rng.normal(), 0.0, 0.05 * rng.normal(), 0.0]
+            ),
+            T_world_flange=T,
+            T_world_pbar=T,
+            q=np.zeros(6),
+            qd=np.zeros(6),
+        )
+        for i in range(n)
+    ]
+
+
+def _run(method: str, seed: int = 3, n: int = 200, pivot=(0.0, 0.0, 0.0)):
+    obs = _observations(n)
+    ctrl = InsertionController(
+        InsertionConfig(method=method, seed=seed, pivot_pbar_m=pivot), StubRegressor(), [0]
+    )
+    ctrl.reset(obs[0])
+    deltas = np.array([ctrl.step(o).delta_pbar for o in obs])
+    return deltas, ctrl.log
+
+
+def test_methods_differ_only_in_the_beta_branch():
+    runs = {m: _run(m) for m in METHODS}
+    ref, _ = runs["A"]
+    for m, (d, _) in runs.items():
+        others = [0, 1, 2, 3, 5]
+        np.testing.assert_array_equal(d[:, others], ref[:, others], err_msg=f"method {m}")
+    assert not np.allclose(runs["B"][0][:, 4], ref[:, 4])
+
+
+def test_branch_rules_of_each_method():
+    _, log_a = _run("A")
+    _, log_b = _run("B")
+    _, log_c = _run("C")
+    _, log_d = _run("D")
+    _, log_e = _run("E")
+    assert np.all(log_a.branch == BRANCH_IMC)
+    assert np.all(log_b.branch == BRANCH_GMR)
+    assert np.all(log_c.branch == BRANCH_SAMPLE)
+    assert np.all(log_d.branch[::2] == BRANCH_GMR) and np.all(log_d.branch[1::2] == BRANCH_IMC)
+    expect = np.where(log_e.s_p < log_e.q, BRANCH_GMR, BRANCH_IMC)
+    np.testing.assert_array_equal(log_e.branch, expect)
+    assert 0 < log_e.branch_fraction(BRANCH_GMR) < 1
+    # Q(t) is the same stream for every method; s_p is logged for every method
+    np.testing.assert_array_equal(log_a.q, log_e.q)
+    assert np.all(np.isfinite(log_a.s_p))
+
+
+def test_gmr_branch_uses_the_regressor_output_and_imc_the_moment():
+    d, log = _run("B")
+    np.testing.assert_allclose(d[:, 4], log.omega_y * 0.002)
+    np.testing.assert_allclose(log.omega_y, np.clip(-0.01 * log.wrench[:, 0], -0.05, 0.05))
+
+
+def test_seeded_determinism():
+    d1, l1 = _run("E", seed=5)
+    d2, l2 = _run("E", seed=5)
+    _, l3 = _run("E", seed=6)
+    np.testing.assert_array_equal(d1, d2)
+    np.testing.assert_array_equal(l1.q, l2.q)
+    assert not np.array_equal(l1.q, l3.q)
+
+
+def test_reset_restarts_the_generator_and_the_log():
+    obs = _observations(50)
+    ctrl = InsertionController(InsertionConfig(method="E", seed=1), StubRegressor(), [0])
+    ctrl.reset(obs[0])
+    a = [ctrl.step(o).delta_pbar for o in obs]
+    q1 = ctrl.log.q
+    ctrl.reset(obs[0])
+    b = [ctrl.step(o).delta_pbar for o in obs]
+    np.testing.assert_array_equal(np.array(a), np.array(b))
+    np.testing.assert_array_equal(q1, ctrl.log.q)
+    assert ctrl.log.n_steps == 50
+
+
+def test_rotation_turns_about_the_pivot():
+    obs = _observations(1)[0]
+    ctrl = InsertionController(
+        InsertionConfig(method="A", pivot_pbar_m=(-0.02, 0.0, -0.04)), None, None
+    )
+    ctrl.reset(obs)
+    d = ctrl.step_with_omega(obs, 0.01).delta_pbar
+    # translation = c × δr for δr = (dα, dβ, dγ): the pivot stays put to first order
+    c = np.array([-0.02, 0.0, -0.04])
+    imc = ctrl.step_with_omega(obs, 0.0).delta_pbar  # the other axes' share, nearly unchanged
+    assert ctrl.log.branch[0] == BRANCH_TEACHER
+    assert d[4] == pytest.approx(0.01 * 0.002)
+    dr = d[3:]
+    assert d[0] - imc[0] == pytest.approx(np.cross(c, dr)[0] - np.cross(c, imc[3:])[0], rel=0.2)
+
+
+def test_config_errors_name_the_field():
+    with pytest.raises(ConfigError, match="method"):
+        InsertionConfig(method="F")
+    with pytest.raises(ConfigError, match="kp_z"):
+        InsertionConfig(kp_z=0.0)
+    with pytest.raises(ConfigError, match="pivot_pbar_m"):
+        InsertionConfig(pivot_pbar_m=(0.0, 0.0))
+    with pytest.raises(ConfigError, match="regressor"):
+        InsertionController(InsertionConfig(method="B"))
+    with pytest.raises(ConfigError, match="S"):
+        InsertionController(InsertionConfig(method="E"), StubRegressor(), None)
+
+    class PredictOnly:
+        def predict(self, x):
+            return np.zeros(1), np.ones(1)
+
+    with pytest.raises(ConfigError, match="sample_conditional"):
+        InsertionController(InsertionConfig(method="C"), PredictOnly(), [0])
+    with pytest.raises(ConfigError, match="S: expected indices"):
+        ctrl = InsertionController(InsertionConfig(method="E"), PredictOnly(), [3])
+        ctrl.step(_observations(1)[0])
+
+
+def test_config_is_frozen_and_methods_share_everything_else():
+    a = InsertionConfig(method="A")
+    e = dataclasses.replace(a, method="E")
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        a.method = "B"  # type: ignore[misc]
+    fa = {f.name: getattr(a, f.name) for f in dataclasses.fields(a) if f.name != "method"}
+    fe = {f.name: getattr(e, f.name) for f in dataclasses.fields(e) if f.name != "method"}
+    assert fa == fe
+
+
+@pytest.fixture(scope="module")
+def sim_q2() -> Sim:
+    ps = dataclasses.replace(load_set("Q2"), chamfer_mm=0.5)
+    return Sim(ps, SceneConfig(drive="wrist"), SimConfig(time_limit_s=12.0), SensorConfig())
+
+
+@pytest.mark.parametrize("method,tilt_deg", [("A", 1.5), ("E", -1.5)])
+def test_insertion_from_a_small_residual_tilt_succeeds_on_the_wrist_drive(sim_q2, method, tilt_deg):
+    ps = sim_q2.peg_set
+    obs = sim_q2.reset(seed=0, deviation=stage3_start(ps, math.radians(tilt_deg), 1e-4))
+    ctrl = InsertionController(insertion_config(ps, method, seed=1), StubRegressor(0.0), [0])
+    ctrl.reset(obs)
+    while not sim_q2.done:
+        obs = sim_q2.step(ctrl.step(obs))
+    assert sim_q2.outcome.success, sim_q2.outcome
+    assert sim_q2.ground_truth().peg_depth_m.min() >= ps.peg_length_m - 2.1e-4
+    assert ctrl.log.n_steps == round(sim_q2.outcome.t_s / 0.002)
