@@ -23,8 +23,8 @@ import numpy as np
 from multipih.experiment.episode import Episode, EpisodeRecorder
 from multipih.experiment.runner import run_trials
 from multipih.experiment.skills import load_skill, skill_available
+from multipih.experiment.stage1 import start_position_h_m
 from multipih.geometry import PegHoleSet, load_set
-from multipih.geometry.transforms import rotx, roty, rotz
 from multipih.model import SceneConfig
 from multipih.sim import InitialDeviation, Observation, PoseIncrement, SensorConfig, Sim, SimConfig
 from multipih.strategy import Stage, StrategyConfig, ThreeStageStrategy
@@ -32,30 +32,6 @@ from multipih.strategy import Stage, StrategyConfig, ThreeStageStrategy
 THETA_RANGE_DEG = (20.0, 60.0)
 OUT_OF_PLANE_DEG = 2.0
 OFFSET_MM = 1.0
-
-
-def start_position_h_m(
-    peg_set: PegHoleSet, dev_tilt: float, rot_x: float, rot_z: float, gap_m: float
-) -> tuple[float, float, float]:
-    """The scenario's start of O_p̄ in the nominal {h}: the hull tips over their holes.
-
-    This is the cell's rough pre-positioning (in the paper a person sets the grasp angle and
-    starts the robot above the holes); the strategy sees none of it.
-    """
-    from multipih.geometry import equivalent_plane
-
-    ep = equivalent_plane(peg_set)
-    s, l = ep.half_spacing_m, peg_set.peg_length_m
-    r, R = peg_set.peg_radius_m, peg_set.hole_radius_m
-    R_err = roty(dev_tilt) @ rotx(rot_x) @ rotz(rot_z)
-    x0 = l * math.sin(dev_tilt) - (R - r * math.cos(dev_tilt))
-    phi = np.linspace(0.0, 2.0 * math.pi, 181)
-    z_low = math.inf
-    for y in (-s, s):
-        tip = R_err @ np.array([0.0, y, -l])
-        rim = tip + r * (np.outer(np.cos(phi), R_err[:, 0]) + np.outer(np.sin(phi), R_err[:, 1]))
-        z_low = min(z_low, float(rim[:, 2].min()))
-    return (x0, 0.0, -z_low + gap_m)
 
 
 def draw_deviation(peg_set: PegHoleSet, rng: np.random.Generator) -> InitialDeviation:
@@ -230,8 +206,8 @@ def run(args: argparse.Namespace) -> int:
             "episodes": not args.no_episodes,
             "out": str(out),
         }
+        for i in range(args.trials)  # trial-major: an interrupted run covers every set
         for s in args.sets
-        for i in range(args.trials)
     ]
     t0 = time.perf_counter()
     rows = run_trials(pipeline_trial, specs, out, processes=args.processes, label="pipeline")
