@@ -56,8 +56,13 @@ def test_chamfer_adds_tilted_boxes_outside_the_hole() -> None:
     hb = data.xpos[mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, "hole_plate")]
     rel = face_pt - hb - np.array([*spec.layout_m[0], 0.0])
     assert math.hypot(rel[0], rel[1]) == pytest.approx(R + c / 2, abs=1e-9)
-    assert rel[2] == pytest.approx(-c / 2, abs=1e-9)
+    assert rel[2] == pytest.approx(-c / 2 - 2e-5, abs=1e-9)  # 20 µm under the top: no ridge contact
     np.testing.assert_allclose(n_in, [-1 / math.sqrt(2), 0.0, 1 / math.sqrt(2)], atol=1e-9)
+    # the plate top beside the chamfer is flat at z = 0 from R + c outward
+    tid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, "hole0_top0")
+    top_rel = data.geom_xpos[tid] - hb - np.array([*spec.layout_m[0], 0.0])
+    assert top_rel[2] + model.geom_size[tid][2] == pytest.approx(0.0, abs=1e-12)
+    assert top_rel[0] - model.geom_size[tid][0] == pytest.approx(R + c, abs=1e-12)
 
 
 @pytest.mark.parametrize("drive", ["ur5e", "wrist"])

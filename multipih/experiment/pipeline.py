@@ -154,15 +154,18 @@ def _failed_stage(strategy: ThreeStageStrategy, kind: str) -> str:
 
 # -- the experiment ------------------------------------------------------------------------------
 
-_SIMS: dict[tuple[str, str], Sim] = {}
+_SIMS: dict[tuple[str, str, float | None], Sim] = {}
 
 
-def _sim(set_name: str, drive: str) -> Sim:
-    key = (set_name, drive)
+def _sim(set_name: str, drive: str, chamfer_mm: float | None = None) -> Sim:
+    key = (set_name, drive, chamfer_mm)
     if key not in _SIMS:
         _SIMS.clear()
+        peg_set = load_set(set_name)
+        if chamfer_mm is not None:
+            peg_set = peg_set.replace(chamfer_mm=float(chamfer_mm))
         _SIMS[key] = Sim(
-            load_set(set_name),
+            peg_set,
             SceneConfig(drive=drive),
             SimConfig(time_limit_s=120.0),
             SensorConfig(),
@@ -171,7 +174,7 @@ def _sim(set_name: str, drive: str) -> Sim:
 
 
 def pipeline_trial(spec: dict[str, Any]) -> dict[str, Any]:
-    sim = _sim(spec["set"], spec["drive"])
+    sim = _sim(spec["set"], spec["drive"], spec.get("chamfer_mm"))
     rng = np.random.default_rng(spec["seed"])
     dev = draw_deviation(sim.peg_set, rng)
     strategy = make_strategy(sim, seed=int(spec["seed"]))
@@ -193,6 +196,12 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--processes", type=int, default=None)
     p.add_argument("--seed", type=int, default=1000, help="first seed (trial i uses seed + i)")
     p.add_argument("--no-episodes", action="store_true", help="do not write episode files")
+    p.add_argument(
+        "--chamfer-mm",
+        type=float,
+        default=None,
+        help="give the holes this 45° entry chamfer instead of the spec's (Table III used 0.5)",
+    )
 
 
 def run(args: argparse.Namespace) -> int:
@@ -204,6 +213,7 @@ def run(args: argparse.Namespace) -> int:
             "drive": args.drive,
             "seed": args.seed + i,
             "episodes": not args.no_episodes,
+            "chamfer_mm": args.chamfer_mm,
             "out": str(out),
         }
         for i in range(args.trials)  # trial-major: an interrupted run covers every set

@@ -285,6 +285,24 @@ def _add_hole_plate(
             phys.contact_geom(g, mu)
             if chamfer > 0:
                 _add_chamfer_box(body, peg_set, k, i, a, chamfer, half_t, R, mu, phys)
+                # the plate top beside the chamfer: without it the top between R + chamfer and
+                # the ring's outer edge would lie `chamfer` low and a flat peg tip landing there
+                # would rest on the chamfer boxes' ridge (a degenerate contact)
+                thickness = 2.0 * half_r
+                if thickness > chamfer:
+                    half_top = (thickness - chamfer) / 2.0
+                    rc = R + chamfer + half_top
+                    c_xy = peg_set.layout_m[k] + rc * np.array([math.cos(a), math.sin(a)])
+                    g = body.add_geom(
+                        name=f"hole{k}_top{i}",
+                        type=mujoco.mjtGeom.mjGEOM_BOX,
+                        size=[half_top, half_t, chamfer / 2],
+                        pos=[c_xy[0], c_xy[1], -chamfer / 2],
+                        quat=[math.cos(a / 2), 0.0, 0.0, math.sin(a / 2)],
+                        rgba=[0.62, 0.64, 0.68, 1.0],
+                    )
+                    g.contype, g.conaffinity = 0, _CONAFF_RING
+                    phys.contact_geom(g, mu)
     # hole bottom
     base_t = 0.01
     g = body.add_geom(
@@ -332,7 +350,10 @@ def _add_chamfer_box(
     u0, z0 = R + chamfer / 2, -chamfer / 2
     # inward normal of the face points (-1, +1)/sqrt2; material centre lies opposite
     uc = u0 + (thick / 2) / math.sqrt(2)
-    zc = z0 - (thick / 2) / math.sqrt(2)
+    # 20 µm below the top face (more than a pressed contact penetrates): the box's ridge must
+    # not touch a flat peg tip lying on the plate top (a degenerate edge-on-face contact in
+    # MuJoCo's convex collision reported ~10 mm penetrations)
+    zc = z0 - (thick / 2) / math.sqrt(2) - 2e-5
     xy = peg_set.layout_m[k] + uc * np.array([math.cos(a), math.sin(a)])
     # box axes: x radial-ish tilted 45° about the tangent (local y) axis
     qz = np.array([math.cos(a / 2), 0.0, 0.0, math.sin(a / 2)])

@@ -152,7 +152,7 @@ class Sim:
         R_hole = self.peg_set.hole_radius_m
         for k in range(self.peg_set.n_pegs):
             for i in range(self.setup.scene.n_segments):
-                for kind in ("seg", "chamfer"):
+                for kind in ("seg", "chamfer", "top"):
                     gid = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, f"hole{k}_{kind}{i}")
                     if gid < 0:
                         continue
@@ -163,7 +163,12 @@ class Sim:
                     offsets.append(float(n[:2] @ self.peg_set.layout_m[k]) + R_hole)
                     # radial extent of the box beyond its inner plane (conservative)
                     size = m.geom_size[gid]
-                    far = 2.0 * size[0] if kind == "seg" else 2.0 * math.hypot(size[0], size[2])
+                    if kind == "chamfer":
+                        far = 2.0 * math.hypot(size[0], size[2])
+                    else:  # walls and top boxes: their radial extent beyond R (conservative)
+                        far = 2.0 * size[0] + (
+                            self.peg_set.chamfer_mm / 1000.0 if kind == "top" else 0.0
+                        )
                     depths.append(float(far))
                     t = np.array([-math.sin(a), math.cos(a), 0.0])
                     tangents.append(t)
