@@ -29,7 +29,7 @@ from typing import Any
 import numpy as np
 
 from multipih._validate import check_nonneg, check_positive, check_range
-from multipih.control.admittance import AdmittanceConfig, AdmittanceController
+from multipih.control.admittance import AdmittanceController, force_tracking_config
 from multipih.control.base import Controller
 from multipih.control.contact_adjustment import ContactAdjustmentConfig, ContactAdjustmentController
 from multipih.control.insertion import InsertionConfig, InsertionController, Regressor
@@ -42,7 +42,7 @@ from multipih.estimation import (
 )
 from multipih.exceptions import ConfigError, EstimationError
 from multipih.geometry import PegHoleSet
-from multipih.geometry.transforms import inv_T, make_T, roty, so3_exp
+from multipih.geometry.transforms import inv_T, make_T, rot_y_angle_rad, roty, so3_exp
 from multipih.model.scene import SceneInfo
 from multipih.sim.motion import CartesianMove, MotionLimits
 from multipih.sim.types import Command, Observation, PoseIncrement, PoseTarget
@@ -187,7 +187,6 @@ class ThreeStageStrategy(Controller):
         from multipih.geometry import equivalent_plane
 
         ep = equivalent_plane(peg_set)
-        self._half_spacing = ep.half_spacing_m
         # how far the layout reaches inward of the hull edge: a residual tilt lowers the
         # innermost peg by this times sin(tilt) below the hull pair
         self._inner_extent_m = float(-ep.layout_p_m(peg_set)[:, 0].min()) + peg_set.peg_radius_m
@@ -214,7 +213,6 @@ class ThreeStageStrategy(Controller):
         self._lift_done: float | None = None
         self._t_settle = 0.0
         self._T_h_world = inv_T(self.info.T_world_h)
-        self._t_reached: float | None = None
         self._moves: Iterator[PoseTarget] | None = None
         self._stage3_started = False
         self._started = False
@@ -301,7 +299,6 @@ class ThreeStageStrategy(Controller):
             cmd: Command = self._stage1.step(obs)
             self.substate = self._stage1.phase.value
             if self._stage1.reached:
-                self._t_reached = t
                 self._event(t, "constrained_state", residuals=self._stage1.residuals.tolist())
                 self._enter(Stage.STAGE2, t, "lift" if c.tare_lift_m > 0 else "settle")
                 self._t_settle = t
@@ -326,20 +323,17 @@ class ThreeStageStrategy(Controller):
     def _press_controller(self, v_lin: float) -> AdmittanceController:
         c = self.config
         return AdmittanceController(
-            AdmittanceConfig(
-                mass=(3.0, 3.0, 3.0, 0.04, 0.04, 0.04),
-                stiffness=(0.0, 0.0, 0.0, 20.0, 20.0, 20.0),
-                damping=(c.probe_damping_ns_m,) * 3 + (5.0, 5.0, 5.0),
-                wrench_des=(0.0, 0.0, c.probe_press_n, 0.0, 0.0, 0.0),
-                max_vel=(v_lin,) * 3 + (0.1, 0.1, 0.1),
+            force_tracking_config(
+                (0.0, 0.0, c.probe_press_n, 0.0, 0.0, 0.0),
+                damping_lin=c.probe_damping_ns_m,
+                max_vel_lin=v_lin,
                 dt_s=c.dt_s,
             )
         )
 
     def _beta(self, obs: Observation) -> float:
         """The robot's own rotation of {p̄} about Y relative to the nominal hole axes [rad]."""
-        R = (self._T_h_world @ obs.T_world_pbar)[:3, :3]
-        return math.atan2(float(R[0, 2]), float(R[0, 0]))
+        return rot_y_angle_rad((self._T_h_world @ obs.T_world_pbar)[:3, :3])
 
     def _stage2(self, obs: Observation) -> Command:
         c = self.config

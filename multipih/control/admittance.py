@@ -140,6 +140,22 @@ class AdmittanceConfig:
             )
 
 
+def force_tracking_config(
+    wrench_des: object, *, damping_lin: float, max_vel_lin: float, dt_s: float
+) -> AdmittanceConfig:
+    """Force tracking on the translations (K = 0, damping ``damping_lin``, speed limit
+    ``max_vel_lin``) with the rotations on a soft spring (K = 20 N·m/rad, D = 5 N·m·s/rad,
+    0.1 rad/s): the press used by validate-sim, the stage-2 protocol and the strategy."""
+    return AdmittanceConfig(
+        mass=(3.0, 3.0, 3.0, 0.04, 0.04, 0.04),
+        stiffness=(0.0, 0.0, 0.0, 20.0, 20.0, 20.0),
+        damping=(damping_lin,) * 3 + (5.0, 5.0, 5.0),
+        wrench_des=wrench_des,
+        max_vel=(max_vel_lin,) * 3 + (0.1, 0.1, 0.1),
+        dt_s=dt_s,
+    )
+
+
 class AdmittanceController(Controller):
     """Moves the pegs along the wrench error through a virtual mass-spring-damper."""
 

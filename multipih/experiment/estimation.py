@@ -42,7 +42,7 @@ from typing import Any
 import numpy as np
 
 from multipih._validate import check_positive
-from multipih.control.admittance import AdmittanceConfig, AdmittanceController
+from multipih.control.admittance import AdmittanceController, force_tracking_config
 from multipih.estimation import (
     CalibrationSamples,
     PegHoleGeometry,
@@ -55,7 +55,7 @@ from multipih.estimation import (
 from multipih.exceptions import ConfigError, EstimationError
 from multipih.experiment.runner import run_trials
 from multipih.geometry import PegHoleSet, load_set
-from multipih.geometry.transforms import inv_T
+from multipih.geometry.transforms import inv_T, rot_y_angle_rad
 from multipih.model import SceneConfig
 from multipih.sim import InitialDeviation, PoseIncrement, SensorConfig, Sim, SimConfig
 
@@ -164,8 +164,7 @@ def _sim_for(spec: dict[str, Any]) -> Sim:
 
 def _beta_rad(T_h_pbar: np.ndarray) -> float:
     """Rotation of {p̄} about Y relative to the hole axes (R_y(β) convention)."""
-    R = T_h_pbar[:3, :3]
-    return float(math.atan2(R[0, 2], R[0, 0]))
+    return rot_y_angle_rad(T_h_pbar[:3, :3])
 
 
 def press_trial(spec: dict[str, Any]) -> dict[str, Any]:
@@ -189,12 +188,10 @@ def press_trial(spec: dict[str, Any]) -> dict[str, Any]:
 
     def controller(v_lin: float) -> AdmittanceController:
         return AdmittanceController(
-            AdmittanceConfig(
-                mass=(3.0, 3.0, 3.0, 0.04, 0.04, 0.04),
-                stiffness=(0.0, 0.0, 0.0, 20.0, 20.0, 20.0),
-                damping=(proto.damping_lin,) * 3 + (5.0, 5.0, 5.0),
-                wrench_des=(0.0, 0.0, proto.press_N, 0.0, 0.0, 0.0),
-                max_vel=(v_lin,) * 3 + (0.1, 0.1, 0.1),
+            force_tracking_config(
+                (0.0, 0.0, proto.press_N, 0.0, 0.0, 0.0),
+                damping_lin=proto.damping_lin,
+                max_vel_lin=v_lin,
                 dt_s=dt,
             )
         )

@@ -114,7 +114,7 @@ def run_episode(
         "success": out.success,
         "outcome": out.kind.value,
         "message": out.message,
-        "failed_stage": "" if out.success else _failed_stage(strategy, out.kind.value),
+        "failed_stage": "" if out.success else _failed_stage(strategy),
         "theta_true_deg": math.degrees(deviation.grasp_tilt_rad),
         "theta_est_deg": (
             math.degrees(strategy.theta_hat_rad)
@@ -144,7 +144,7 @@ def _stage_times(events: list[dict[str, Any]], t_end: float) -> dict[str, float]
     return out
 
 
-def _failed_stage(strategy: ThreeStageStrategy, kind: str) -> str:
+def _failed_stage(strategy: ThreeStageStrategy) -> str:
     for e in reversed(strategy.events):
         if e["kind"] == "abort":
             return str(e["stage"])

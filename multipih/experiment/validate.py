@@ -24,7 +24,7 @@ from dataclasses import dataclass, field
 import mujoco
 import numpy as np
 
-from multipih.control.admittance import AdmittanceConfig, AdmittanceController
+from multipih.control.admittance import AdmittanceController, force_tracking_config
 from multipih.geometry import PegHoleSet
 from multipih.geometry.transforms import inv_T
 from multipih.model import SceneConfig
@@ -118,14 +118,7 @@ def _adm(
     (2 mm/s gave ~10 µm on Q3's rim edges, 1 mm/s ~5 µm; a static 15 N press ~4 µm).
     """
     return AdmittanceController(
-        AdmittanceConfig(
-            mass=(3.0, 3.0, 3.0, 0.04, 0.04, 0.04),
-            stiffness=(0.0, 0.0, 0.0, 20.0, 20.0, 20.0),
-            damping=(d_lin, d_lin, d_lin, 5.0, 5.0, 5.0),
-            wrench_des=wrench_des,
-            max_vel=(v_lin, v_lin, v_lin, 0.1, 0.1, 0.1),
-            dt_s=dt,
-        )
+        force_tracking_config(wrench_des, damping_lin=d_lin, max_vel_lin=v_lin, dt_s=dt)
     )
 
 

@@ -83,6 +83,11 @@ def so3_log(R: np.ndarray) -> np.ndarray:
     return th / (2.0 * math.sin(th)) * v
 
 
+def rot_y_angle_rad(R: np.ndarray) -> float:
+    """β of a rotation read as R_y(β) (from its first row; exact for a pure Y rotation) [rad]."""
+    return math.atan2(float(R[0, 2]), float(R[0, 0]))
+
+
 def quat_from_matrix(R: np.ndarray) -> np.ndarray:
     """Unit quaternion (w, x, y, z) of a rotation matrix, w >= 0."""
     m = R

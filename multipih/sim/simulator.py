@@ -371,10 +371,7 @@ class Sim:
         # how far the pegs may move before the next test: 4x their recent travel over the
         # interval, plus twice the gap between the command and the flange (the servo closes
         # it when a contact lets go) — the gap's translation counts only towards a box
-        T_fl = np.eye(4)
-        T_fl[:3, :3] = d.xmat[self._bid_flange].reshape(3, 3)
-        T_fl[:3, 3] = d.xpos[self._bid_flange]
-        T_world_pbar = T_fl @ self.info.T_flange_pbar
+        T_world_pbar = self._body_T(self._bid_flange) @ self.info.T_flange_pbar
         gap_T = inv_T(T_world_pbar) @ self._T_cmd
         gap_hb = Thb[:3, :3].T @ (T_world_pbar[:3, :3] @ gap_T[:3, 3])
         lever = self.peg_set.peg_length_m + self.peg_set.peg_plate_radius_mm / 1000.0
@@ -432,11 +429,16 @@ class Sim:
         t = self._R_pbar_ft @ w_ft[3:] + _cross(self._p_pbar_ft, f)
         return np.concatenate([f, t])
 
+    def _body_T(self, bid: int) -> np.ndarray:
+        """A body's world pose from MuJoCo's kinematics, 4x4 (a new array)."""
+        T = np.eye(4)
+        T[:3, :3] = self.data.xmat[bid].reshape(3, 3)
+        T[:3, 3] = self.data.xpos[bid]
+        return T
+
     def _observe(self) -> Observation:
         d = self.data
-        T_flange = np.eye(4)
-        T_flange[:3, :3] = d.xmat[self._bid_flange].reshape(3, 3)
-        T_flange[:3, 3] = d.xpos[self._bid_flange]
+        T_flange = self._body_T(self._bid_flange)
         return Observation(
             t_s=float(d.time),
             wrench_pbar=self._to_pbar(self.sensor.reading),
@@ -534,10 +536,7 @@ class Sim:
     def ground_truth(self, with_contacts: bool = False) -> GroundTruth:
         """The simulator's truth now. For scoring and scripted demonstrators only."""
         m, d = self.model, self.data
-        T_plate = np.eye(4)
-        T_plate[:3, :3] = d.xmat[self._bid_plate].reshape(3, 3)
-        T_plate[:3, 3] = d.xpos[self._bid_plate]
-        T_world_p = T_plate @ self.info.T_b_p
+        T_world_p = self._body_T(self._bid_plate) @ self.info.T_b_p
         T_world_h = self._T_world_h_true
         depth, lateral = self._peg_state()
         contacts: list[Contact] = []
