@@ -23,7 +23,7 @@ from __future__ import annotations
 import enum
 import math
 from collections.abc import Iterator, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 import numpy as np
@@ -73,6 +73,8 @@ class StrategyConfig:
         tare_lift_m: before the press, lift this far off the contact to zero the sensor in free
             space (its bias drifts through stage 1); 0 skips it [m].
         tare_wait_s: hold still this long in free space before zeroing [s].
+        tare_before_stage3: zero the sensor again after the compensating moves, in free
+            space above the holes, before stage 3.
         wedge: use the 3-D edge-friction statics (see docs/statics.md).
         fit_moment_bias: fit a constant moment bias with θ (needs a varying press).
         theta_bounds_deg: θ search interval [deg].
@@ -80,6 +82,20 @@ class StrategyConfig:
         return_gap_m: tips above the hole plate when stage 3 starts [m], plus room for a
             residual tilt of ``return_tilt_margin_deg`` across the layout (the estimate's error
             tilts the innermost peg lower than the hull pair).
+        entry_tilt_deg: the compensation leaves this much of the tilt, in its own sense: the
+            plate turns by −(θ̂ − entry_tilt), not −θ̂. An upright plate whose position is off
+            by more than the clearance lands flat on the hole plate's top face, where no force
+            says which way the holes are; a slightly tilted one drops its lowest tip edges into
+            the hole mouths and stage 3 rights it (the paper's stage 3 starts from a residual
+            tilt) [deg].
+        entry_offset_m: where the tips are put along X_h, relative to their position in the
+            constrained state at ``entry_tilt_deg`` (negative: inward). The tilted tip's lowest
+            edge is its outward one; the constrained state is the outward limit at which that
+            edge still drops into the hole, so inward is the forgiving side: the lowest edge
+            drops in, the high inward edge may rest on the inward rim, and stage 3's outward
+            entry press (``InsertionConfig.press_out_n``) slides the plate off it into the
+            two-point contact. The default covers the compensation's lateral error (~0.1–0.3
+            mm from a 0.5° error of θ̂) [m].
         motion: limits of the free-space moves.
         stage3: Algorithm 1's configuration.
         timeout_stage1_s, timeout_stage2_s, timeout_stage3_s: per-stage time limits [s].
@@ -99,14 +115,17 @@ class StrategyConfig:
     probe_rock_vel_m_s: float = 0.006
     tare_lift_m: float = 0.0015
     tare_wait_s: float = 0.3
+    tare_before_stage3: bool = True
     wedge: bool = True
     fit_moment_bias: bool = False
     theta_bounds_deg: tuple[float, float] = (5.0, 70.0)
     lift_clearance_m: float = 0.004
     return_gap_m: float = 0.0005
     return_tilt_margin_deg: float = 2.5
+    entry_tilt_deg: float = 3.0
+    entry_offset_m: float = -0.0003
     motion: MotionLimits = field(default_factory=lambda: MotionLimits(v_lin=0.03, v_rot=0.4))
-    stage3: InsertionConfig = field(default_factory=InsertionConfig)
+    stage3: InsertionConfig = field(default_factory=lambda: InsertionConfig(press_out_n=2.0))
     timeout_stage1_s: float = 30.0
     timeout_stage2_s: float = 20.0
     timeout_stage3_s: float = 60.0
@@ -133,6 +152,10 @@ class StrategyConfig:
         check_nonneg("probe_settle_s", self.probe_settle_s)
         check_range("tare_lift_m", self.tare_lift_m, 0.0, 0.01)
         check_nonneg("tare_wait_s", self.tare_wait_s)
+        if not isinstance(self.tare_before_stage3, bool):
+            raise ConfigError(
+                f"tare_before_stage3: expected a bool, got {self.tare_before_stage3!r}"
+            )
         check_range("probe_rock_rate_rad_s", self.probe_rock_rate_rad_s, -0.5, 0.5)
         if self.probe_window_s > self.probe_rock_s:
             raise ConfigError(
@@ -147,6 +170,8 @@ class StrategyConfig:
         check_nonneg("lift_clearance_m", self.lift_clearance_m)
         check_nonneg("return_gap_m", self.return_gap_m)
         check_range("return_tilt_margin_deg", self.return_tilt_margin_deg, 0.0, 10.0)
+        check_range("entry_tilt_deg", self.entry_tilt_deg, 0.0, 10.0)
+        check_range("entry_offset_m", self.entry_offset_m, -0.005, 0.005)
         for name in (
             "timeout_stage1_s",
             "timeout_stage2_s",
@@ -215,6 +240,8 @@ class ThreeStageStrategy(Controller):
         self._T_h_world = inv_T(self.info.T_world_h)
         self._moves: Iterator[PoseTarget] | None = None
         self._stage3_started = False
+        self._R_pbar_phat = np.eye(3)
+        self._t_moves_done: float | None = None
         self._started = False
         if obs is not None:
             self._start(obs)
@@ -309,9 +336,16 @@ class ThreeStageStrategy(Controller):
             if t - self._t_stage > c.timeout_stage3_s:
                 return self._abort(obs, f"stage 3: not inserted within {c.timeout_stage3_s} s")
             if not self._stage3_started:
-                self._stage3.reset(obs)
+                # Algorithm 1 runs in the estimated peg frame {p̂}: after the compensation the
+                # plate is believed upright, so {p̂} takes the nominal hole axes (the paper's {p}
+                # there) with the origin O_p̄; {p̄} itself is turned by −θ̂ (and stage 1's
+                # out-of-plane corrections) from them. The reading is rotated into {p̂}, the
+                # commands back into {p̄}.
+                R_world_pbar = obs.T_world_pbar[:3, :3]
+                self._R_pbar_phat = R_world_pbar.T @ self.info.T_world_h[:3, :3]
+                self._stage3.reset(self._in_phat(obs))
                 self._stage3_started = True
-            return self._stage3.step(obs)
+            return self._from_phat(self._stage3.step(self._in_phat(obs)))
         if self.stage is Stage.RETRACT:
             cmd = self._next_move(obs)
             if self._moves is None:
@@ -319,6 +353,23 @@ class ThreeStageStrategy(Controller):
                 self.substate = "done"
             return cmd
         return PoseIncrement.zero()
+
+    def _in_phat(self, obs: Observation) -> Observation:
+        """The observation with the reading in {p̂} (same origin O_p̄, axes turned by θ̂)."""
+        R = self._R_pbar_phat
+        w = obs.wrench_pbar
+        w_phat = np.concatenate([R.T @ w[:3], R.T @ w[3:]])
+        T = obs.T_world_pbar.copy()
+        T[:3, :3] = T[:3, :3] @ R
+        return replace(obs, wrench_pbar=w_phat, T_world_pbar=T)
+
+    def _from_phat(self, cmd: Command) -> Command:
+        """A {p̂} increment as the {p̄} increment it is (T R (exp(δr), δp) Rᵀ)."""
+        if not isinstance(cmd, PoseIncrement):
+            return cmd
+        R = self._R_pbar_phat
+        d = cmd.delta_pbar
+        return PoseIncrement(np.concatenate([R @ d[:3], R @ d[3:]]), tare=cmd.tare)
 
     def _press_controller(self, v_lin: float) -> AdmittanceController:
         c = self.config
@@ -384,11 +435,21 @@ class ThreeStageStrategy(Controller):
                 if t - self._t_rock >= c.probe_rock_s:
                     return self._estimate_and_plan(obs)
             return PoseIncrement(v * c.dt_s)
-        # the compensating moves
-        cmd = self._next_move(obs)
-        if self._moves is None:
-            self._enter(Stage.STAGE3, t, "insert")
-        return cmd
+        # the compensating moves, then (in free space, above the holes) a fresh zero of the
+        # sensor: its bias has walked since the zero before the press
+        if self._moves is not None:
+            cmd = self._next_move(obs)
+            if self._moves is None:
+                self._t_moves_done = t
+            return cmd
+        if self._t_moves_done is None:
+            self._t_moves_done = t
+        if c.tare_before_stage3 and t - self._t_moves_done < c.tare_wait_s:
+            return PoseIncrement.zero()
+        self._enter(Stage.STAGE3, t, "insert")
+        if c.tare_before_stage3:
+            self._event(t, "tare")
+        return PoseIncrement(np.zeros(6), tare=c.tare_before_stage3)
 
     def _estimate_and_plan(self, obs: Observation) -> Command:
         c = self.config
@@ -448,14 +509,20 @@ class ThreeStageStrategy(Controller):
         )
         T1 = T0.copy()
         T1[:3, 3] = T1[:3, 3] + T_h[:3, 2] * lift
-        # 2. turn by -(plate tilt) about O_p̄ (the grasp pivot) and shift O_p̄ by the statics'
-        #    offset of O_p from the contacting hole's axis
+        # 2. turn by -(plate tilt - entry tilt) about O_p̄ (the grasp pivot) and shift O_p̄
+        #    from the statics' offset of O_p at the plate tilt to the one at the entry tilt
+        #    (plus the entry offset outward)
+        entry = math.radians(c.entry_tilt_deg)
         offset = float(root_offset_m(min(max(plate, 1e-3), 1.5), self.geometry))
+        if entry > 0.0:
+            offset -= float(root_offset_m(entry, self.geometry)) + c.entry_offset_m
+        else:
+            offset -= c.entry_offset_m
         # the turn is about the hole's Y axis (the plate tilts about it in the constrained
         # state; {p̄}'s own Y differs from it by the out-of-plane corrections of stage 1)
         R_h = T_h[:3, :3]
         T2 = T1.copy()
-        T2[:3, :3] = R_h @ roty(-plate) @ R_h.T @ T1[:3, :3]
+        T2[:3, :3] = R_h @ roty(entry - plate) @ R_h.T @ T1[:3, :3]
         T2[:3, 3] = T2[:3, 3] - T_h[:3, 0] * offset
         # 3. come down to just above the holes: O_p̄ at l + gap over the nominal hole plane
         p_h = (self._T_h_world @ np.append(T2[:3, 3], 1.0))[:3]
@@ -465,7 +532,9 @@ class ThreeStageStrategy(Controller):
         )
         T3[:3, 3] = T3[:3, 3] + T_h[:3, 2] * (l + gap - p_h[2])
         moves = [CartesianMove(a, b, c.motion) for a, b in ((T0, T1), (T1, T2), (T2, T3))]
-        self._event(obs.t_s, "compensation", lift_m=lift, turn_rad=-plate, shift_m=-offset)
+        self._event(
+            obs.t_s, "compensation", lift_m=lift, turn_rad=entry - plate, shift_m=-offset
+        )
 
         def chain() -> Iterator[PoseTarget]:
             for mv in moves:

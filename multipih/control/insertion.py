@@ -120,6 +120,13 @@ class InsertionConfig:
             ``slide_vz`` (set from CAD: l − 4 mm); ``None`` for no such limit [m].
         impedance: admittance of x, y, α, β (IMC branch), γ; its z entry is unused.
         max_omega_y: limit on the regressor's |ω_y| [rad/s].
+        press_out_n: from the first contact until the command is ``press_out_until_m`` below
+            it, the x impedance tracks f_x = −press_out_n instead of 0: it pushes the plate
+            outward (+X), so a tip whose high edge rests on the inward rim slides off it and the
+            pegs reach the two-point contact of the constrained state (0 = the paper) [N].
+        press_out_until_m: that depth of the command [m].
+        press_out_imc: β by impedance while the outward press is on (the demonstrations that
+            taught the regressor had no such press: its f_x input is off by the press then).
         pivot_pbar_m: the rotation pivot in {p̄} [m].
         dt_s: control period [s].
         log_capacity: steps the log holds (longer episodes keep the first ones).
@@ -139,6 +146,9 @@ class InsertionConfig:
     slide_until_m: float | None = None
     impedance: AdmittanceConfig = field(default_factory=_default_impedance)
     max_omega_y: float = 0.05
+    press_out_n: float = 0.0
+    press_out_until_m: float = 0.002
+    press_out_imc: bool = True
     pivot_pbar_m: tuple[float, float, float] = (0.0, 0.0, 0.0)
     dt_s: float = 0.002
     log_capacity: int = 60_000
@@ -162,6 +172,10 @@ class InsertionConfig:
         if self.slide_until_m is not None:
             check_positive("slide_until_m", self.slide_until_m)
         check_positive("max_omega_y", self.max_omega_y)
+        check_nonneg("press_out_n", self.press_out_n)
+        check_positive("press_out_until_m", self.press_out_until_m)
+        if not isinstance(self.press_out_imc, bool):
+            raise ConfigError(f"press_out_imc: expected a bool, got {self.press_out_imc!r}")
         check_positive("dt_s", self.dt_s)
         if not isinstance(self.impedance, AdmittanceConfig):
             raise ConfigError(
@@ -333,6 +347,11 @@ class InsertionController(Controller):
         w[3] = float(w_in[3]) - (c[1] * fz - c[2] * fy)
         w[4] = my - (c[2] * fx - c[0] * fz)
         w[5] = float(w_in[5]) - (c[0] * fy - c[1] * fx)
+        pressing = False
+        if cfg.press_out_n > 0.0 and self._touched:
+            if self._z_contact - self._z_travel < cfg.press_out_until_m:
+                w[0] = fx + cfg.press_out_n  # the error of f_x against −press_out_n
+                pressing = True
         q = float(self._rng.random())
         sp = math.nan
         omega_reg = 0.0
@@ -350,7 +369,7 @@ class InsertionController(Controller):
         if omega_teacher is not None:
             branch = BRANCH_TEACHER
             omega = omega_teacher
-        elif method == "A":
+        elif method == "A" or (pressing and cfg.press_out_imc):
             branch = BRANCH_IMC
         elif method == "B":
             branch = BRANCH_GMR

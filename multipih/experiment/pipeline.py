@@ -21,6 +21,7 @@ from typing import Any
 import numpy as np
 
 from multipih.experiment.episode import Episode, EpisodeRecorder
+from multipih.experiment.estimation import SUPPORTED_RANGE_DEG
 from multipih.experiment.runner import run_trials
 from multipih.experiment.skills import load_skill, skill_available
 from multipih.experiment.stage1 import start_position_h_m
@@ -35,8 +36,9 @@ OFFSET_MM = 1.0
 
 
 def draw_deviation(peg_set: PegHoleSet, rng: np.random.Generator) -> InitialDeviation:
-    """A random scene: θ ~ U(20°, 60°), out-of-plane grasp errors, hole position error."""
-    th = math.radians(rng.uniform(*THETA_RANGE_DEG))
+    """A random scene: θ over the set's supported range (stage 2's: 20°–60°, Q2 24°–50°),
+    out-of-plane grasp errors, hole position error."""
+    th = math.radians(rng.uniform(*SUPPORTED_RANGE_DEG.get(peg_set.name, THETA_RANGE_DEG)))
     ex, ez = (math.radians(rng.uniform(-OUT_OF_PLANE_DEG, OUT_OF_PLANE_DEG)) for _ in range(2))
     off = rng.uniform(-OFFSET_MM, OFFSET_MM, 2) * 1e-3
     return InitialDeviation(
@@ -56,8 +58,15 @@ def make_strategy(
 
     skill = load_skill(sim.peg_set.name) if skill_available(sim.peg_set.name) else None
     base = StrategyConfig()
+    # the learned skill's Algorithm 1, with the strategy's entry press (the skill's config is
+    # the paper's, without one: Table III starts from placed plates)
     stage3 = replace(
-        skill.insertion_config if skill else base.stage3, seed=seed, method=method if skill else "A"
+        skill.insertion_config if skill else base.stage3,
+        seed=seed,
+        method=method if skill else "A",
+        press_out_n=base.stage3.press_out_n,
+        press_out_until_m=base.stage3.press_out_until_m,
+        press_out_imc=base.stage3.press_out_imc,
     )
     cfg = replace(
         base,
