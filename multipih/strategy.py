@@ -532,9 +532,7 @@ class ThreeStageStrategy(Controller):
         )
         T3[:3, 3] = T3[:3, 3] + T_h[:3, 2] * (l + gap - p_h[2])
         moves = [CartesianMove(a, b, c.motion) for a, b in ((T0, T1), (T1, T2), (T2, T3))]
-        self._event(
-            obs.t_s, "compensation", lift_m=lift, turn_rad=entry - plate, shift_m=-offset
-        )
+        self._event(obs.t_s, "compensation", lift_m=lift, turn_rad=entry - plate, shift_m=-offset)
 
         def chain() -> Iterator[PoseTarget]:
             for mv in moves:

@@ -190,3 +190,56 @@ def test_insertion_from_a_small_residual_tilt_succeeds_on_the_wrist_drive(sim_q2
     assert sim_q2.outcome.success, sim_q2.outcome
     assert sim_q2.ground_truth().peg_depth_m.min() >= ps.peg_length_m - 2.1e-4
     assert ctrl.log.n_steps == round(sim_q2.outcome.t_s / 0.002)
+
+
+def _obs_fx(fx: float, fz: float, t: float = 0.0) -> Observation:
+    T = np.eye(4)
+    return Observation(
+        t_s=t,
+        wrench_pbar=np.array([fx, 0.0, fz, 0.0, 0.0, 0.0]),
+        T_world_flange=T,
+        T_world_pbar=T,
+        q=np.zeros(6),
+        qd=np.zeros(6),
+    )
+
+
+def test_entry_press_pushes_outward_after_contact_and_uses_imc():
+    cfg = InsertionConfig(method="B", press_out_n=2.0, press_out_until_m=0.002)
+    reg = StubRegressor(a=1.0)  # the GMR would turn by f_x: with f_x = 0 it says 0
+    ctrl = InsertionController(cfg, reg, [0])
+    ctrl.reset(_obs_fx(0.0, 0.0))
+    # free space: no outward push before the first contact
+    d = ctrl.step(_obs_fx(0.0, 0.0, 0.002)).delta_pbar
+    assert d[0] == pytest.approx(0.0, abs=1e-12)
+    # in contact with f_x = 0: the x impedance tracks f_x = -2 N, i.e. moves +x
+    xs = [ctrl.step(_obs_fx(0.0, 5.0, 0.002 * (i + 2))).delta_pbar[0] for i in range(50)]
+    assert xs[-1] > 0.0
+    assert ctrl.log.branch[-1] == BRANCH_IMC  # β by impedance while pressing
+    # without the press the same contact gives no x motion and the GMR branch
+    ctrl0 = InsertionController(InsertionConfig(method="B"), reg, [0])
+    ctrl0.reset(_obs_fx(0.0, 0.0))
+    x0 = [ctrl0.step(_obs_fx(0.0, 5.0, 0.002 * (i + 1))).delta_pbar[0] for i in range(50)]
+    assert abs(x0[-1]) < 1e-12
+    assert ctrl0.log.branch[-1] == BRANCH_GMR
+
+
+def test_entry_press_ends_below_its_depth():
+    cfg = InsertionConfig(method="A", press_out_n=2.0, press_out_until_m=1e-4)
+    ctrl = InsertionController(cfg, None, None)
+    ctrl.reset(_obs_fx(0.0, 0.0))
+    ctrl.step(_obs_fx(0.0, 5.0, 0.002))  # first contact
+    # too little push: the PD moves down; after 0.1 mm of command the press is off and the
+    # impedance relaxes towards zero x velocity
+    for i in range(400):
+        d = ctrl.step(_obs_fx(0.0, 0.0, 0.002 * (i + 2))).delta_pbar
+    assert abs(d[0]) < 1e-7
+
+
+def test_entry_press_config_errors():
+    with pytest.raises(ConfigError, match="press_out_n"):
+        InsertionConfig(press_out_n=-1.0)
+    with pytest.raises(ConfigError, match="press_out_until_m"):
+        InsertionConfig(press_out_until_m=0.0)
+    with pytest.raises(ConfigError, match="press_out_imc"):
+        InsertionConfig(press_out_imc=1)  # type: ignore[arg-type]

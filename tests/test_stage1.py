@@ -127,14 +127,34 @@ def test_controller_refuses_a_bad_hole_frame() -> None:
 
 def test_summary_counts_false_reached_separately() -> None:
     results = [
-        {"reason": "ok", "declared": True, "t_reached_s": 3.0, "peak_force_n": 9.0,
-         "final": {"ok": True}},
-        {"reason": "ok", "declared": True, "t_reached_s": 5.0, "peak_force_n": 7.0,
-         "final": {"ok": True}},
-        {"reason": "false_reached", "declared": True, "t_reached_s": 4.0, "peak_force_n": 8.0,
-         "final": {"ok": False}},
-        {"reason": "not_declared", "declared": False, "t_reached_s": None, "peak_force_n": 6.0,
-         "final": {"ok": False}},
+        {
+            "reason": "ok",
+            "declared": True,
+            "t_reached_s": 3.0,
+            "peak_force_n": 9.0,
+            "final": {"ok": True},
+        },
+        {
+            "reason": "ok",
+            "declared": True,
+            "t_reached_s": 5.0,
+            "peak_force_n": 7.0,
+            "final": {"ok": True},
+        },
+        {
+            "reason": "false_reached",
+            "declared": True,
+            "t_reached_s": 4.0,
+            "peak_force_n": 8.0,
+            "final": {"ok": False},
+        },
+        {
+            "reason": "not_declared",
+            "declared": False,
+            "t_reached_s": None,
+            "peak_force_n": 6.0,
+            "final": {"ok": False},
+        },
     ]
     s = summarise(results)
     assert s["n_trials"] == 4

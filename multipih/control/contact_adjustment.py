@@ -556,12 +556,16 @@ class ContactAdjustmentController(Controller):
             exc = self._probe_hi - self._probe_lo
             self.probe_excursions = exc.copy()
             self.n_probe_cycles += 1
-            limits = cfg.probe_max_fraction * cfg.probe_s * np.array(
-                [
-                    cfg.probe_moment_nm / cfg.damping_rot_nms_rad,
-                    cfg.probe_moment_nm / cfg.damping_rot_nms_rad,
-                    cfg.probe_force_n / cfg.damping_lin_ns_m,
-                ]
+            limits = (
+                cfg.probe_max_fraction
+                * cfg.probe_s
+                * np.array(
+                    [
+                        cfg.probe_moment_nm / cfg.damping_rot_nms_rad,
+                        cfg.probe_moment_nm / cfg.damping_rot_nms_rad,
+                        cfg.probe_force_n / cfg.damping_lin_ns_m,
+                    ]
+                )
             )
             if np.all(exc < limits) and self._residuals_ok(seat=False):
                 self.phase = Phase.REACHED

@@ -1,0 +1,59 @@
+"""The strategy object's own pieces: its config checks and the stage-3 frame."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from multipih.control.insertion import InsertionConfig
+from multipih.exceptions import ConfigError
+from multipih.geometry import load_set
+from multipih.geometry.transforms import make_T, roty, so3_exp
+from multipih.model import SceneConfig, scene_info
+from multipih.sim.types import Observation, PoseIncrement
+from multipih.strategy import StrategyConfig, ThreeStageStrategy
+
+
+def _strategy() -> ThreeStageStrategy:
+    peg_set = load_set("Q1")
+    info = scene_info(peg_set, SceneConfig(drive="wrist"))
+    return ThreeStageStrategy(StrategyConfig(stage3=InsertionConfig(method="A")), peg_set, info)
+
+
+def test_config_errors_name_the_field() -> None:
+    with pytest.raises(ConfigError, match="entry_tilt_deg"):
+        StrategyConfig(entry_tilt_deg=-1.0)
+    with pytest.raises(ConfigError, match="entry_offset_m"):
+        StrategyConfig(entry_offset_m=0.01)
+    with pytest.raises(ConfigError, match="tare_before_stage3"):
+        StrategyConfig(tare_before_stage3="yes")  # type: ignore[arg-type]
+
+
+def test_stage3_frame_round_trip() -> None:
+    """A {p̂} increment converted to {p̄} moves the robot as the increment in {p̂} would."""
+    st = _strategy()
+    R = roty(math.radians(-37.0)) @ so3_exp(np.array([0.01, 0.0, -0.02]))
+    st._R_pbar_phat = R
+    T_pbar = make_T(so3_exp(np.array([0.1, -0.2, 0.3])), np.array([0.4, 0.1, 0.3]))
+    d_phat = np.array([1e-4, -2e-4, 3e-4, 1e-3, -2e-3, 5e-4])
+    d_pbar = st._from_phat(PoseIncrement(d_phat)).delta_pbar
+    T_phat = T_pbar @ make_T(R, np.zeros(3))
+    want = T_phat @ make_T(so3_exp(d_phat[3:]), d_phat[:3]) @ make_T(R.T, np.zeros(3))
+    got = T_pbar @ make_T(so3_exp(d_pbar[3:]), d_pbar[:3])
+    np.testing.assert_allclose(got, want, atol=1e-12)
+    # the reading turns with the axes: a force along Z of {p̂} reads along R·Z in {p̄}
+    f_phat = np.array([0.0, 0.0, 5.0])
+    w_pbar = np.concatenate([R @ f_phat, R @ np.array([0.0, 0.2, 0.0])])
+    obs = Observation(
+        t_s=0.0,
+        wrench_pbar=w_pbar,
+        T_world_flange=np.eye(4),
+        T_world_pbar=T_pbar,
+        q=np.zeros(6),
+        qd=np.zeros(6),
+    )
+    o = st._in_phat(obs)
+    np.testing.assert_allclose(o.wrench_pbar, [0.0, 0.0, 5.0, 0.0, 0.2, 0.0], atol=1e-12)
+    np.testing.assert_allclose(o.T_world_pbar, T_phat, atol=1e-12)
