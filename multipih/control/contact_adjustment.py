@@ -119,12 +119,16 @@ class ContactAdjustmentConfig:
             admittance can null them (the same reason stage 2 rocks). The rocking is zero-mean:
             it returns to the tilt it started from before the probe [rad].
         rock_rate_rad_s: rate of that rocking (a triangle wave) [rad/s].
+        center_max_s: at the start of the align phase, hold the out-of-plane rotations and let
+            only the translations move (the outward press centres the tips along Y_p̄ through
+            the rims' normals) until |f_y| stays below ``tol_force_y_n`` for ``hold_s`` or for
+            at most this long; 0 = no centring phase [s].
         rock_s: the rocking runs this long after each entry to the align phase (from the seat
             or from a failed probe), then returns to the starting tilt [s].
         dt_s: control period [s].
     """
 
-    approach_speed_m_s: float = 0.005
+    approach_speed_m_s: float = 0.002
     contact_force_n: float = 1.0
     press_out_n: float = 2.0
     press_down_n: float = 5.0
@@ -159,6 +163,7 @@ class ContactAdjustmentConfig:
     rock_amplitude_rad: float = 0.0
     rock_rate_rad_s: float = 0.05
     rock_s: float = 4.0
+    center_max_s: float = 0.0
     dt_s: float = 0.002
 
     def __post_init__(self) -> None:
@@ -203,6 +208,7 @@ class ContactAdjustmentConfig:
         ):
             object.__setattr__(self, name, check_positive(name, getattr(self, name)))
         check_range("rock_amplitude_rad", self.rock_amplitude_rad, 0.0, 0.1)
+        check_nonneg("center_max_s", self.center_max_s)
         for name in ("probe_moment_nm", "probe_force_n"):
             object.__setattr__(self, name, check_nonneg(name, getattr(self, name)))
         if self.pivot not in PIVOTS:
@@ -314,6 +320,8 @@ class ContactAdjustmentController(Controller):
         self._rock_dir = 1.0
         self._rocking = False
         self._t_rock = 0.0
+        self._centering = False
+        self._center_ok_since: float | None = None
 
     @property
     def reached(self) -> bool:
@@ -374,6 +382,11 @@ class ContactAdjustmentController(Controller):
             wdes[0] = -self._press_out
             if self.phase is Phase.PROBE:
                 wdes += self._probe_offset(t)
+            if self._centering:
+                self._update_centering(t)
+                if self._centering:
+                    wa[3] = wdes[3]
+                    wa[5] = wdes[5]
         self._wdes_now = wdes
         wa[4] = wdes[4]  # hold the rotation about Y_p̄ (θ is stage 2's)
         self._adm.set_wrench_des(wdes)
@@ -383,6 +396,19 @@ class ContactAdjustmentController(Controller):
         self._v_filt += self._alpha * (v - self._v_filt)
         self._advance(t)
         return self._increment(v)
+
+    def _update_centering(self, t: float) -> None:
+        cfg = self.config
+        if t - self._t_align > cfg.center_max_s:
+            self._centering = False
+            return
+        if abs(self._w_filt[1]) < cfg.tol_force_y_n and self._press_out >= cfg.press_out_n:
+            if self._center_ok_since is None:
+                self._center_ok_since = t
+            if t - self._center_ok_since >= cfg.hold_s:
+                self._centering = False
+        else:
+            self._center_ok_since = None
 
     def _rock_rate(self) -> float:
         """The rocking rate about Y_p̄ this period (0 when the rocking is off or done)."""
@@ -517,6 +543,8 @@ class ContactAdjustmentController(Controller):
                 self._t_rock = t
                 self._t_phase = t
                 self._ok_since = None
+                self._centering = cfg.center_max_s > 0.0
+                self._center_ok_since = None
         elif self.phase is Phase.ALIGN:
             if t - self._t_align < cfg.press_ramp_s or (
                 not self._press_frozen and self._press_out < cfg.press_out_n

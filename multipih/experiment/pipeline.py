@@ -33,6 +33,7 @@ from multipih.strategy import Stage, StrategyConfig, ThreeStageStrategy
 THETA_RANGE_DEG = (20.0, 60.0)
 OUT_OF_PLANE_DEG = 2.0
 OFFSET_MM = 1.0
+START_INWARD_MM = OFFSET_MM  # aim inward by the hole-position tolerance (see Stage1Ranges)
 
 
 def draw_deviation(peg_set: PegHoleSet, rng: np.random.Generator) -> InitialDeviation:
@@ -46,7 +47,7 @@ def draw_deviation(peg_set: PegHoleSet, rng: np.random.Generator) -> InitialDevi
         grasp_rot_x_rad=ex,
         grasp_rot_z_rad=ez,
         hole_offset_h_m=(float(off[0]), float(off[1]), 0.0),
-        start_h_m=start_position_h_m(peg_set, th, ex, ez, 0.002),
+        start_h_m=start_position_h_m(peg_set, th, ex, ez, 0.002, inward_m=START_INWARD_MM * 1e-3),
     )
 
 

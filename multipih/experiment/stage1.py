@@ -74,6 +74,13 @@ class Stage1Ranges:
         offset_mm: hole plate offset along X_h and Y_h, |value| up to this [mm].
         start_gap_mm: the lowest point of the hull pegs' tips starts this far above the
             nominal top face [mm].
+        start_inward_mm: the start aims the tips this far inward (−X_h) of their nominal
+            constrained-state position; ``None`` = ``offset_mm``. Inward is the forgiving side:
+            a tip too far outward puts its lowest (outward) edge on the top face beyond the
+            outward rim — the outward press then drags the plate across the hole plate —
+            while a tip too far inward drops its lowest edge into the hole and the press slides
+            it out into the two-point contact. At θ = 20° the outward margin is only
+            R − r cos θ (0.33 mm on Q3) [mm].
     """
 
     tilt_deg: tuple[float, float] = (20.0, 60.0)
@@ -81,6 +88,7 @@ class Stage1Ranges:
     rot_z_deg: float = 5.0
     offset_mm: float = 2.0
     start_gap_mm: float = 1.0
+    start_inward_mm: float | None = None
 
     def __post_init__(self) -> None:
         lo, hi = (float(v) for v in self.tilt_deg)
@@ -91,6 +99,9 @@ class Stage1Ranges:
         check_range("rot_z_deg", self.rot_z_deg, 0.0, 20.0)
         check_nonneg("offset_mm", self.offset_mm)
         check_positive("start_gap_mm", self.start_gap_mm)
+        if self.start_inward_mm is None:
+            object.__setattr__(self, "start_inward_mm", float(self.offset_mm))
+        check_range("start_inward_mm", self.start_inward_mm, -10.0, 10.0)
 
 
 @dataclass(frozen=True)
@@ -110,20 +121,25 @@ class Stage1Criteria:
 
 
 def start_position_h_m(
-    peg_set: PegHoleSet, tilt_rad: float, rot_x_rad: float, rot_z_rad: float, gap_m: float
+    peg_set: PegHoleSet,
+    tilt_rad: float,
+    rot_x_rad: float,
+    rot_z_rad: float,
+    gap_m: float,
+    inward_m: float = 0.0,
 ) -> tuple[float, float, float]:
     """Where the robot starts O_p̄ in the nominal {h}: the hull tips over their holes.
 
     The scenario (not the controller) places the plate: the hull tips' centres at their
-    constrained-state offset −(R − r cos θ) along X_h, the lowest rim point of either hull peg
-    ``gap_m`` above the top face. This is the cell's rough pre-positioning; the controller sees
-    none of it.
+    constrained-state offset −(R − r cos θ) along X_h, moved ``inward_m`` further inward (−X_h),
+    the lowest rim point of either hull peg ``gap_m`` above the top face. This is the cell's
+    rough pre-positioning; the controller sees none of it.
     """
     ep = equivalent_plane(peg_set)
     s, l = ep.half_spacing_m, peg_set.peg_length_m
     r, R = peg_set.peg_radius_m, peg_set.hole_radius_m
     R_err = roty(tilt_rad) @ rotx(rot_x_rad) @ rotz(rot_z_rad)
-    x0 = l * math.sin(tilt_rad) - (R - r * math.cos(tilt_rad))
+    x0 = l * math.sin(tilt_rad) - (R - r * math.cos(tilt_rad)) - inward_m
     phi = np.linspace(0.0, 2.0 * math.pi, 361)
     z_low = math.inf
     for y in (-s, s):
@@ -243,7 +259,14 @@ def stage1_trial(spec: dict[str, Any]) -> dict[str, Any]:
         grasp_rot_x_rad=ex,
         grasp_rot_z_rad=ez,
         hole_offset_h_m=(spec["offset_x_mm"] * 1e-3, spec["offset_y_mm"] * 1e-3, 0.0),
-        start_h_m=start_position_h_m(peg_set, th, ex, ez, spec["start_gap_mm"] * 1e-3),
+        start_h_m=start_position_h_m(
+            peg_set,
+            th,
+            ex,
+            ez,
+            spec["start_gap_mm"] * 1e-3,
+            inward_m=float(spec.get("start_inward_mm", 0.0)) * 1e-3,
+        ),
     )
     pair = sim.info.pair
     ctl = ContactAdjustmentController(cfg, sim.info.T_world_h)
@@ -381,6 +404,7 @@ def draw_specs(
                 "offset_x_mm": float(rng.uniform(-ranges.offset_mm, ranges.offset_mm)),
                 "offset_y_mm": float(rng.uniform(-ranges.offset_mm, ranges.offset_mm)),
                 "start_gap_mm": ranges.start_gap_mm,
+                "start_inward_mm": ranges.start_inward_mm,
                 "controller": dict(controller or {}),
                 "budget_s": budget_s,
                 "time_limit_s": budget_s + 5.0,
