@@ -16,6 +16,7 @@ from multipih.control.contact_adjustment import (
 from multipih.exceptions import ConfigError
 from multipih.experiment.stage1 import (
     Stage1Criteria,
+    Stage1Ranges,
     _hull_contacts,
     check_truth,
     out_of_plane_angles_rad,
@@ -103,6 +104,17 @@ def test_start_puts_the_lowest_hull_rim_point_at_the_gap(tiny_set: PegHoleSet) -
     assert y0 == 0.0
     # aligned pegs: the lowest rim point is r·sin θ below the tip centre
     assert z0 == pytest.approx(l * math.cos(th) + r * math.sin(th) + 1e-3, abs=1e-7)
+    # the inward aim moves only X, by exactly the bias
+    xi, yi, zi = start_position_h_m(tiny_set, th, 0.0, 0.0, 1e-3, inward_m=1e-3)
+    assert (xi, yi, zi) == pytest.approx((x0 - 1e-3, y0, z0))
+
+
+def test_start_inward_defaults_to_the_offset_range() -> None:
+    assert Stage1Ranges().start_inward_mm == 2.0
+    assert Stage1Ranges(offset_mm=0.5).start_inward_mm == 0.5
+    assert Stage1Ranges(offset_mm=0.5, start_inward_mm=0.0).start_inward_mm == 0.0
+    with pytest.raises(ConfigError, match="start_inward_mm"):
+        Stage1Ranges(start_inward_mm=50.0)
 
 
 @pytest.mark.parametrize(

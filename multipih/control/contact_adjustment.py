@@ -113,18 +113,6 @@ class ContactAdjustmentConfig:
         probe_settle_s: pause after each axis's probe [s].
         probe_max_fraction: a probe passes when the motion it causes stays below this fraction
             of the motion it would cause in free space (offset / damping × probe_s).
-        rock_amplitude_rad: amplitude of a rocking about Y_p̄ (the tilt axis) in the seat and
-            align phases, 0 = off. Sliding in the tilt plane saturates the friction cones
-            there, so the out-of-plane contact forces are no longer friction-held and the
-            admittance can null them (the same reason stage 2 rocks). The rocking is zero-mean:
-            it returns to the tilt it started from before the probe [rad].
-        rock_rate_rad_s: rate of that rocking (a triangle wave) [rad/s].
-        center_max_s: at the start of the align phase, hold the out-of-plane rotations and let
-            only the translations move (the outward press centres the tips along Y_p̄ through
-            the rims' normals) until |f_y| stays below ``tol_force_y_n`` for ``hold_s`` or for
-            at most this long; 0 = no centring phase [s].
-        rock_s: the rocking runs this long after each entry to the align phase (from the seat
-            or from a failed probe), then returns to the starting tilt [s].
         dt_s: control period [s].
     """
 
@@ -160,10 +148,6 @@ class ContactAdjustmentConfig:
     probe_s: float = 0.4
     probe_settle_s: float = 0.2
     probe_max_fraction: float = 0.35
-    rock_amplitude_rad: float = 0.0
-    rock_rate_rad_s: float = 0.05
-    rock_s: float = 4.0
-    center_max_s: float = 0.0
     dt_s: float = 0.002
 
     def __post_init__(self) -> None:
@@ -202,13 +186,9 @@ class ContactAdjustmentConfig:
             "probe_s",
             "probe_settle_s",
             "probe_max_fraction",
-            "rock_rate_rad_s",
-            "rock_s",
             "dt_s",
         ):
             object.__setattr__(self, name, check_positive(name, getattr(self, name)))
-        check_range("rock_amplitude_rad", self.rock_amplitude_rad, 0.0, 0.1)
-        check_nonneg("center_max_s", self.center_max_s)
         for name in ("probe_moment_nm", "probe_force_n"):
             object.__setattr__(self, name, check_nonneg(name, getattr(self, name)))
         if self.pivot not in PIVOTS:
@@ -316,12 +296,6 @@ class ContactAdjustmentController(Controller):
         self._wdes_now = self._wdes.copy()
         self._probe_lo = np.full(3, np.inf)
         self._probe_hi = np.full(3, -np.inf)
-        self._rock_angle = 0.0
-        self._rock_dir = 1.0
-        self._rocking = False
-        self._t_rock = 0.0
-        self._centering = False
-        self._center_ok_since: float | None = None
 
     @property
     def reached(self) -> bool:
@@ -382,60 +356,15 @@ class ContactAdjustmentController(Controller):
             wdes[0] = -self._press_out
             if self.phase is Phase.PROBE:
                 wdes += self._probe_offset(t)
-            if self._centering:
-                self._update_centering(t)
-                if self._centering:
-                    wa[3] = wdes[3]
-                    wa[5] = wdes[5]
         self._wdes_now = wdes
         wa[4] = wdes[4]  # hold the rotation about Y_p̄ (θ is stage 2's)
         self._adm.set_wrench_des(wdes)
         v = self._adm.velocity(wa)
-        v[4] = self._rock_rate()
+        v[4] = 0.0
         self._v = v
         self._v_filt += self._alpha * (v - self._v_filt)
         self._advance(t)
         return self._increment(v)
-
-    def _update_centering(self, t: float) -> None:
-        cfg = self.config
-        if t - self._t_align > cfg.center_max_s:
-            self._centering = False
-            return
-        if abs(self._w_filt[1]) < cfg.tol_force_y_n and self._press_out >= cfg.press_out_n:
-            if self._center_ok_since is None:
-                self._center_ok_since = t
-            if t - self._center_ok_since >= cfg.hold_s:
-                self._centering = False
-        else:
-            self._center_ok_since = None
-
-    def _rock_rate(self) -> float:
-        """The rocking rate about Y_p̄ this period (0 when the rocking is off or done)."""
-        cfg = self.config
-        step = cfg.rock_rate_rad_s * cfg.dt_s
-        if cfg.rock_amplitude_rad <= 0.0:
-            return 0.0
-        active = self._rocking and self.phase in (Phase.SEAT, Phase.ALIGN)
-        if active:
-            nxt = self._rock_angle + self._rock_dir * step
-            if abs(nxt) > cfg.rock_amplitude_rad:
-                self._rock_dir = -self._rock_dir
-                nxt = self._rock_angle + self._rock_dir * step
-        else:  # return to the starting tilt and stay
-            if abs(self._rock_angle) <= step:
-                rate = -self._rock_angle / cfg.dt_s
-                self._rock_angle = 0.0
-                return rate
-            nxt = self._rock_angle - math.copysign(step, self._rock_angle)
-        rate = (nxt - self._rock_angle) / cfg.dt_s
-        self._rock_angle = nxt
-        return rate
-
-    @property
-    def rock_angle_rad(self) -> float:
-        """The rocking's current offset about Y_p̄ from the tilt at contact [rad]."""
-        return self._rock_angle
 
     # -- phases -------------------------------------------------------------------------------
 
@@ -466,7 +395,6 @@ class ContactAdjustmentController(Controller):
         self._adm.set_velocity(self._v)
         self._v_filt = self._v.copy()
         self._ok_since = None
-        self._rocking = True
 
     def _residuals_ok(self, seat: bool) -> bool:
         cfg = self.config
@@ -540,27 +468,15 @@ class ContactAdjustmentController(Controller):
                 self._x_hist = []
                 self.phase = Phase.ALIGN
                 self._t_align = t
-                self._t_rock = t
                 self._t_phase = t
                 self._ok_since = None
-                self._centering = cfg.center_max_s > 0.0
-                self._center_ok_since = None
         elif self.phase is Phase.ALIGN:
             if t - self._t_align < cfg.press_ramp_s or (
                 not self._press_frozen and self._press_out < cfg.press_out_n
             ):
                 return
             steady = self._steady(t)
-            if cfg.rock_amplitude_rad > 0.0:
-                # rock for rock_s after each entry to the align phase, then come back to the
-                # starting tilt before the residual test
-                self._rocking = t - self._t_rock < cfg.rock_s
-                if self._rocking or self._rock_angle != 0.0:
-                    self._ok_since = None
-                    self._x_hist = []
-                    return
-            held = self._held(self._residuals_ok(seat=False), t, cfg.hold_s)
-            if held and steady:
+            if self._held(self._residuals_ok(seat=False), t, cfg.hold_s) and steady:
                 self._start_probe(t)
         elif self.phase is Phase.PROBE:
             self._probe_update(t)
@@ -602,7 +518,6 @@ class ContactAdjustmentController(Controller):
                 # something moved: let it settle, then probe again
                 self.phase = Phase.ALIGN
                 self._t_align = t - cfg.press_ramp_s
-                self._t_rock = t
                 self._ok_since = None
                 self._x_hist = []
             return
