@@ -99,9 +99,10 @@ class Stage1Ranges:
         check_range("rot_z_deg", self.rot_z_deg, 0.0, 20.0)
         check_nonneg("offset_mm", self.offset_mm)
         check_positive("start_gap_mm", self.start_gap_mm)
-        if self.start_inward_mm is None:
-            object.__setattr__(self, "start_inward_mm", float(self.offset_mm))
-        check_range("start_inward_mm", self.start_inward_mm, -10.0, 10.0)
+        inward = float(self.offset_mm) if self.start_inward_mm is None else self.start_inward_mm
+        object.__setattr__(
+            self, "start_inward_mm", check_range("start_inward_mm", inward, -10.0, 10.0)
+        )
 
 
 @dataclass(frozen=True)
