@@ -100,6 +100,11 @@ class StrategyConfig:
         stage3: Algorithm 1's configuration.
         timeout_stage1_s, timeout_stage2_s, timeout_stage3_s: per-stage time limits [s].
         retract_m: lift on an abort [m].
+        stage2_retries: how many times a refused or flagged stage-2 estimate sends the plate back
+            to stage 1 (lifted ``retry_lift_m`` off the contact, a fresh adjustment, a fresh
+            estimate) before the strategy aborts. A flagged estimate usually means the
+            constrained state was not the symmetric one.
+        retry_lift_m: that lift [m].
         dt_s: control period [s].
     """
 
@@ -130,6 +135,8 @@ class StrategyConfig:
     timeout_stage2_s: float = 20.0
     timeout_stage3_s: float = 60.0
     retract_m: float = 0.02
+    stage2_retries: int = 1
+    retry_lift_m: float = 0.002
     dt_s: float = 0.002
 
     def __post_init__(self) -> None:
@@ -152,6 +159,14 @@ class StrategyConfig:
         check_nonneg("probe_settle_s", self.probe_settle_s)
         check_range("tare_lift_m", self.tare_lift_m, 0.0, 0.01)
         check_nonneg("tare_wait_s", self.tare_wait_s)
+        if (
+            not isinstance(self.stage2_retries, int)
+            or isinstance(self.stage2_retries, bool)
+            or not 0 <= self.stage2_retries <= 5
+        ):
+            raise ConfigError(
+                f"stage2_retries: expected an int in [0, 5], got {self.stage2_retries!r}"
+            )
         if not isinstance(self.tare_before_stage3, bool):
             raise ConfigError(
                 f"tare_before_stage3: expected a bool, got {self.tare_before_stage3!r}"
@@ -177,6 +192,7 @@ class StrategyConfig:
             "timeout_stage2_s",
             "timeout_stage3_s",
             "retract_m",
+            "retry_lift_m",
             "dt_s",
         ):
             check_positive(name, getattr(self, name))
@@ -242,6 +258,7 @@ class ThreeStageStrategy(Controller):
         self._stage3_started = False
         self._R_pbar_phat = np.eye(3)
         self._t_moves_done: float | None = None
+        self._retries_left = c.stage2_retries
         self._started = False
         if obs is not None:
             self._start(obs)
@@ -292,6 +309,25 @@ class ThreeStageStrategy(Controller):
         self._moves = CartesianMove(T0, T1, self.config.motion).targets(self.config.dt_s)
         return self._next_move(obs)
 
+    def _retry_or_abort(self, obs: Observation, reason: str) -> Command:
+        """Back to stage 1 from a lift off the contact, or abort when no retry is left."""
+        if self._retries_left <= 0:
+            return self._abort(obs, reason)
+        self._retries_left -= 1
+        c = self.config
+        self._event(obs.t_s, "retry", stage=self.stage.value, reason=reason)
+        T0 = self._T_cmd.copy()
+        T1 = T0.copy()
+        T1[:3, 3] = T1[:3, 3] + self.info.T_world_h[:3, 2] * c.retry_lift_m
+        self._moves = CartesianMove(T0, T1, c.motion).targets(c.dt_s)
+        self._window = []
+        self._betas = []
+        self._press = None
+        self._lift_done = None
+        self._stage1 = ContactAdjustmentController(c.stage1, self.info.T_world_h)
+        self._enter(Stage.STAGE1, obs.t_s, "retry_lift")
+        return self._next_move(obs)
+
     def _next_move(self, obs: Observation) -> Command:
         if self._moves is None:
             return PoseIncrement.zero()
@@ -323,6 +359,11 @@ class ThreeStageStrategy(Controller):
                 return self._abort(
                     obs, f"stage 1: no constrained state within {c.timeout_stage1_s} s"
                 )
+            if self.substate == "retry_lift":
+                if self._moves is not None:
+                    return self._next_move(obs)
+                self._stage1.reset(obs)
+                self._t_stage = t
             cmd: Command = self._stage1.step(obs)
             self.substate = self._stage1.phase.value
             if self._stage1.reached:
@@ -471,7 +512,7 @@ class ThreeStageStrategy(Controller):
                 fit_moment_bias=c.fit_moment_bias,
             )
         except EstimationError as exc:
-            return self._abort(obs, f"stage 2: estimation refused its window: {exc}")
+            return self._retry_or_abort(obs, f"stage 2: estimation refused its window: {exc}")
         self.estimate = est
         theta_grasp = est.theta_rad - float(beta.mean())
         self.theta_hat_rad = theta_grasp
@@ -488,7 +529,7 @@ class ThreeStageStrategy(Controller):
             n_samples=est.n_samples,
         )
         if not est.success:
-            return self._abort(obs, f"stage 2: estimate failed: {est.message}")
+            return self._retry_or_abort(obs, f"stage 2: estimate failed: {est.message}")
         self._plan_compensation(obs, theta_grasp)
         self.substate = "compensate"
         return self._next_move(obs)

@@ -57,3 +57,30 @@ def test_stage3_frame_round_trip() -> None:
     o = st._in_phat(obs)
     np.testing.assert_allclose(o.wrench_pbar, [0.0, 0.0, 5.0, 0.0, 0.2, 0.0], atol=1e-12)
     np.testing.assert_allclose(o.T_world_pbar, T_phat, atol=1e-12)
+
+
+def test_a_refused_estimate_retries_stage1_once_then_aborts(monkeypatch) -> None:
+    import multipih.strategy as strategy_mod
+    from multipih.exceptions import EstimationError
+    from multipih.experiment.pipeline import draw_deviation, make_strategy, run_episode
+    from multipih.sim import SensorConfig, Sim, SimConfig
+
+    calls = []
+
+    def refuse(*args, **kwargs):
+        calls.append(1)
+        raise EstimationError("test: refused")
+
+    monkeypatch.setattr(strategy_mod, "estimate_tilt", refuse)
+    peg_set = load_set("Q1")
+    sim = Sim(peg_set, SceneConfig(drive="wrist"), SimConfig(time_limit_s=80.0), SensorConfig())
+    dev = draw_deviation(peg_set, np.random.default_rng(5))
+    st = make_strategy(sim, seed=5)
+    row, _ = run_episode(sim, st, seed=5, deviation=dev, record=False)
+    kinds = [e["kind"] for e in st.events]
+    assert len(calls) == 2 and kinds.count("retry") == 1
+    assert kinds.count("constrained_state") == 2
+    assert row["outcome"] == "aborted" and row["failed_stage"] == "stage2"
+    assert "refused" in st.failure
+    with pytest.raises(ConfigError, match="stage2_retries"):
+        StrategyConfig(stage2_retries=-1)

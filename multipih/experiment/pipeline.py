@@ -150,7 +150,9 @@ def _stage_times(events: list[dict[str, Any]], t_end: float) -> dict[str, float]
     for i, (name, t) in enumerate(starts):
         t_next = starts[i + 1][1] if i + 1 < len(starts) else t_end
         if name in out:
-            out[name] = t_next - t
+            # a retry enters a stage again: its time is the sum over its entries
+            prev = out[name]
+            out[name] = (0.0 if math.isnan(prev) else prev) + (t_next - t)
     return out
 
 
