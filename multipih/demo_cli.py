@@ -66,7 +66,7 @@ class _Progress:
 
 def run(args: argparse.Namespace) -> int:
     peg_set = load_set(args.set)
-    sim = Sim(peg_set, SceneConfig(drive=args.drive), SimConfig(time_limit_s=120.0), SensorConfig())
+    sim = Sim(peg_set, SceneConfig(drive=args.drive), SimConfig(time_limit_s=240.0), SensorConfig())
     dev = draw_deviation(peg_set, np.random.default_rng(args.seed))
     strategy = make_strategy(sim, seed=args.seed)
     print(

@@ -131,7 +131,7 @@ class StrategyConfig:
     entry_offset_m: float = -0.0003
     motion: MotionLimits = field(default_factory=lambda: MotionLimits(v_lin=0.03, v_rot=0.4))
     stage3: InsertionConfig = field(default_factory=lambda: InsertionConfig(press_out_n=2.0))
-    timeout_stage1_s: float = 30.0
+    timeout_stage1_s: float = 45.0
     timeout_stage2_s: float = 20.0
     timeout_stage3_s: float = 60.0
     retract_m: float = 0.02

@@ -179,7 +179,7 @@ def _sim(set_name: str, drive: str, chamfer_mm: float | None = None) -> Sim:
         _SIMS[key] = Sim(
             peg_set,
             SceneConfig(drive=drive),
-            SimConfig(time_limit_s=120.0),
+            SimConfig(time_limit_s=240.0),
             SensorConfig(),
         )
     return _SIMS[key]

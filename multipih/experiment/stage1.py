@@ -382,7 +382,7 @@ def draw_specs(
     *,
     noise: bool = True,
     controller: dict[str, Any] | None = None,
-    budget_s: float = 30.0,
+    budget_s: float = 45.0,
     n_traced: int = 4,
 ) -> list[dict[str, Any]]:
     """Trial specs with initial conditions drawn uniformly from ``ranges``."""
@@ -618,7 +618,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--seed", type=int, default=0, help="seed of the draws (default 0)")
     parser.add_argument("--ideal-sensor", action="store_true", help="turn sensor noise off")
     parser.add_argument(
-        "--budget", type=float, default=30.0, help="time budget per trial [s] (default 30)"
+        "--budget", type=float, default=45.0, help="time budget per trial [s] (default 45)"
     )
     parser.add_argument(
         "--controller",
