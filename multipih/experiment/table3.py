@@ -261,7 +261,7 @@ def _plot_set(
         (2, 3, "m_y [N·m]", "ω_y [rad/s]"),
         (0, 2, "f_x [N]", "m_y [N·m]"),
     ]
-    for ax, (i, j, xl, yl) in zip(axes[1], pairs, strict=True):
+    for col, (ax, (i, j, xl, yl)) in enumerate(zip(axes[1], pairs, strict=True)):
         ax.scatter(xi[keep, i], xi[keep, j], s=1, color="0.8")
         for k in range(m.n_components):
             inS = k in groups.S
@@ -281,7 +281,11 @@ def _plot_set(
             )
         ax.set_xlabel(xl)
         ax.set_ylabel(yl)
-        ax.set_title(f"K = {fit.k} Gaussians (2σ); S (orange) = {[f'G{k + 1}' for k in groups.S]}")
+        if col == 0:  # one title for the row: three copies overlap
+            ax.set_title(
+                f"K = {fit.k} Gaussians (2σ); S (orange) = {[f'G{k + 1}' for k in groups.S]}",
+                loc="left",
+            )
     fig.tight_layout()
     fig.savefig(path, dpi=90)
     plt.close(fig)
