@@ -54,3 +54,18 @@ def test_same_seed_same_episode() -> None:
     for key in ("wrench_pbar", "q", "command", "stage", "gt_depth_m"):
         np.testing.assert_array_equal(e0[key], e1[key])
     assert e0.meta["events"] == e1.meta["events"]
+
+
+def test_interrupted_pipeline_resumes_without_losing_or_repeating(tmp_path: Path) -> None:
+    out = tmp_path / "pipe"
+    base = ["experiment", "pipeline", "--sets", "Q1", "--out", str(out), "--drive", "wrist"]
+    base += ["--no-episodes", "--processes", "1"]
+    main([*base, "--trials", "1"])  # "interrupted" after the first trial
+    first = (out / "results.jsonl").read_text().splitlines()
+    assert len(first) == 1
+    main([*base, "--trials", "2"])
+    lines = (out / "results.jsonl").read_text().splitlines()
+    ids = [json.loads(x)["id"] for x in lines]
+    assert lines[0] == first[0] and len(ids) == 2 and len(set(ids)) == 2
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["Q1"]["trials"] == 2
