@@ -245,13 +245,9 @@ class ThreeStageStrategy(Controller):
         self.estimate: TiltEstimate | None = None
         self.theta_hat_rad: float | None = None
         self.failure: str | None = None
-        self._stage1 = ContactAdjustmentController(c.stage1, self.info.T_world_h)
         self._stage3 = InsertionController(c.stage3, self._regressor, self._S)
         self._t_stage = 0.0 if obs is None else obs.t_s
-        self._window: list[np.ndarray] = []
-        self._betas: list[float] = []
-        self._press: AdmittanceController | None = None
-        self._lift_done: float | None = None
+        self._fresh_stages_1_2()
         self._t_settle = 0.0
         self._T_h_world = inv_T(self.info.T_world_h)
         self._moves: Iterator[PoseTarget] | None = None
@@ -262,6 +258,21 @@ class ThreeStageStrategy(Controller):
         self._started = False
         if obs is not None:
             self._start(obs)
+
+    def _fresh_stages_1_2(self) -> None:
+        """A new stage-1 controller and an empty stage-2 window (at reset and on a retry)."""
+        self._stage1 = ContactAdjustmentController(self.config.stage1, self.info.T_world_h)
+        self._window: list[np.ndarray] = []
+        self._betas: list[float] = []
+        self._press: AdmittanceController | None = None
+        self._lift_done: float | None = None
+
+    def _lift(self, height_m: float) -> None:
+        """Plan a ruckig move of the commanded pose up the nominal hole axis by ``height_m``."""
+        T0 = self._T_cmd.copy()
+        T1 = T0.copy()
+        T1[:3, 3] = T1[:3, 3] + self.info.T_world_h[:3, 2] * height_m
+        self._moves = CartesianMove(T0, T1, self.config.motion).targets(self.config.dt_s)
 
     def _start(self, obs: Observation) -> None:
         self._T_cmd = obs.T_world_pbar.copy()
@@ -302,11 +313,7 @@ class ThreeStageStrategy(Controller):
         self._event(obs.t_s, "abort", stage=self.stage.value, reason=reason)
         self.stage = Stage.RETRACT
         self.substate = "retract"
-        T0 = self._T_cmd.copy()
-        up = self.info.T_world_h[:3, 2] * self.config.retract_m
-        T1 = T0.copy()
-        T1[:3, 3] = T1[:3, 3] + up
-        self._moves = CartesianMove(T0, T1, self.config.motion).targets(self.config.dt_s)
+        self._lift(self.config.retract_m)
         return self._next_move(obs)
 
     def _retry_or_abort(self, obs: Observation, reason: str) -> Command:
@@ -314,17 +321,9 @@ class ThreeStageStrategy(Controller):
         if self._retries_left <= 0:
             return self._abort(obs, reason)
         self._retries_left -= 1
-        c = self.config
         self._event(obs.t_s, "retry", stage=self.stage.value, reason=reason)
-        T0 = self._T_cmd.copy()
-        T1 = T0.copy()
-        T1[:3, 3] = T1[:3, 3] + self.info.T_world_h[:3, 2] * c.retry_lift_m
-        self._moves = CartesianMove(T0, T1, c.motion).targets(c.dt_s)
-        self._window = []
-        self._betas = []
-        self._press = None
-        self._lift_done = None
-        self._stage1 = ContactAdjustmentController(c.stage1, self.info.T_world_h)
+        self._lift(self.config.retry_lift_m)
+        self._fresh_stages_1_2()
         self._enter(Stage.STAGE1, obs.t_s, "retry_lift")
         return self._next_move(obs)
 
@@ -436,10 +435,7 @@ class ThreeStageStrategy(Controller):
             # leave contact, hold still in free space, zero the sensor (its bias has drifted
             # through stage 1), come back down under force control to the same state
             if self._moves is None and self._lift_done is None:
-                T0 = self._T_cmd.copy()
-                T1 = T0.copy()
-                T1[:3, 3] = T1[:3, 3] + self.info.T_world_h[:3, 2] * c.tare_lift_m
-                self._moves = CartesianMove(T0, T1, c.motion).targets(c.dt_s)
+                self._lift(c.tare_lift_m)
                 self._lift_done = -1.0
             if self._moves is not None:
                 cmd = self._next_move(obs)
