@@ -10,11 +10,13 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from multipih.exceptions import DataFormatError
+from multipih.exceptions import ConfigError, DataFormatError
 from multipih.experiment.demonstrations import (
     COLUMNS,
     DemoSet,
     TeacherConfig,
+    concat_demos,
+    fit_mask,
     load_demos,
     record_demos,
     save_demos,
@@ -48,6 +50,9 @@ def _synthetic(n_demos: int = 3, steps: int = 20) -> DemoSet:
         seed=np.arange(n_demos),
         success=np.ones(n_demos, dtype=bool),
         duration_s=np.full(n_demos, 1.0),
+        omega_exec=om.copy(),
+        driver=np.full(n_demos, "teacher"),
+        outcome=np.full(n_demos, "success"),
     )
 
 
@@ -114,7 +119,13 @@ def test_committed_demonstrations_load_and_mostly_succeeded(name):
     d = load_demos(DEMOS / f"{name}.npz")
     assert d.set_name == name
     assert set(d.pattern.tolist()) == {"large_pos", "large_neg", "small"}
-    assert d.success.sum() >= d.n_demos - 2  # the teacher fails now and then on the ur5e
+    teacher = d.driver == "teacher"
+    assert teacher.sum() == 12 and (~teacher).sum() == 12  # demonstrations, then corrections
+    assert d.success[teacher].sum() >= 10  # the teacher fails now and then on the ur5e
+    # the corrections were driven by the skill: its executed rate is not the teacher's label
+    corr = ~teacher[d.demo]
+    assert np.mean(np.abs(d.omega_exec[corr] - d.xi[corr, 3])) > 1e-4
+    np.testing.assert_array_equal(d.omega_exec[~corr], d.xi[~corr, 3])
     # once in contact (ω_y ≠ 0) the teacher turns against the tilt while it is large
     big = (np.abs(d.theta_true_rad) > math.radians(2)) & (d.xi[:, 3] != 0.0)
     assert np.mean(np.sign(d.xi[big, 3]) == -np.sign(d.theta_true_rad[big])) > 0.95
@@ -137,3 +148,67 @@ def test_recorded_demonstration_is_seeded_and_inserts():
     np.testing.assert_array_equal(a.xi[:, 0], a.wrench_pbar[:, 0])
     np.testing.assert_array_equal(a.xi[:, 2], a.wrench_pbar[:, 4])
     assert a.theta0_rad[0] > 0 > a.theta0_rad[1]
+
+
+def test_version_1_file_loads_as_the_teachers(tmp_path):
+    p = save_demos(_synthetic(), tmp_path / "d.npz")
+    with np.load(p) as z:
+        arrays = {k: z[k] for k in z.files if k not in ("omega_exec", "driver", "outcome")}
+    arrays["version"] = np.array(1)
+    np.savez(tmp_path / "v1.npz", **arrays)
+    d = load_demos(tmp_path / "v1.npz")
+    assert (d.driver == "teacher").all()
+    np.testing.assert_array_equal(d.omega_exec, d.xi[:, 3])
+    arrays["version"] = np.array(3)
+    np.savez(tmp_path / "v3.npz", **arrays)
+    with pytest.raises(DataFormatError, match="unsupported demonstrations version 3"):
+        load_demos(tmp_path / "v3.npz")
+
+
+def test_unknown_driver_raises_data_format_error(tmp_path):
+    p = save_demos(_synthetic(), tmp_path / "d.npz")
+    with np.load(p) as z:
+        arrays = {k: z[k] for k in z.files}
+    arrays["driver"] = np.array(["teacher", "robot", "teacher"])
+    np.savez(tmp_path / "b.npz", **arrays)
+    with pytest.raises(DataFormatError, match=r"driver: expected entries in .*'robot'"):
+        load_demos(tmp_path / "b.npz")
+
+
+def test_concat_shifts_indices_and_fit_mask_keeps_stalled_corrections():
+    a = _synthetic(3)
+    b = dataclasses.replace(
+        _synthetic(2),
+        driver=np.array(["learner", "learner"]),
+        outcome=np.array(["timeout", "force_limit"]),
+        success=np.array([False, False]),
+    )
+    a = dataclasses.replace(a, success=np.array([True, False, True]))
+    c = concat_demos(a, b)
+    assert c.n_demos == 5 and c.xi.shape[0] == a.xi.shape[0] + b.xi.shape[0]
+    np.testing.assert_array_equal(np.unique(c.demo), np.arange(5))
+    keep = fit_mask(c)
+    # teacher: the failed one is dropped; corrections: the one stopped for force is dropped
+    np.testing.assert_array_equal(
+        [bool(keep[c.demo == j].all()) for j in range(5)], [True, False, True, True, False]
+    )
+    other = dataclasses.replace(_synthetic(1), chamfer_mm=0.0)
+    with pytest.raises(ConfigError, match="one scene"):
+        concat_demos(a, other)
+
+
+def test_correction_is_driven_by_the_skill_and_labelled_by_the_teacher():
+    ps = dataclasses.replace(load_set("Q2"), chamfer_mm=0.5)
+    tc = TeacherConfig(n_per_pattern=1, large_deg=(3.0, 3.5), time_limit_s=4.0, record_every=10)
+
+    class Still:  # a "skill" that never turns, with S empty: the GMR branch runs every step
+        def predict(self, x):
+            return np.zeros(1), np.ones(1)
+
+    d = record_demos(ps, tc, seed=4, learner=(Still(), []))
+    assert (d.driver == "learner").all()
+    assert np.all(d.omega_exec == 0.0)
+    # the teacher's labels still turn against the tilt once in contact
+    big = d.xi[:, 3] != 0.0
+    assert big.any()
+    assert np.mean(np.sign(d.xi[big, 3]) == -np.sign(d.theta_true_rad[big])) > 0.9

@@ -243,3 +243,53 @@ def test_entry_press_config_errors():
         InsertionConfig(press_out_until_m=0.0)
     with pytest.raises(ConfigError, match="press_out_imc"):
         InsertionConfig(press_out_imc=1)  # type: ignore[arg-type]
+
+
+def _descend(ctrl: InsertionController, fz_of_step, n: int) -> list[float]:
+    """Step n times with f_z given per step; return the commanded z speeds [m/s]."""
+    ctrl.reset(_obs_fx(0.0, 0.0))
+    vz = []
+    for i in range(n):
+        d = ctrl.step(_obs_fx(0.0, fz_of_step(i), 0.002 * (i + 1))).delta_pbar
+        vz.append(d[2] / 0.002)
+    return vz
+
+
+def test_guarded_until_the_press_is_first_reached():
+    cfg = InsertionConfig(method="A", approach_vz=0.001, max_vz=0.005)
+    # a light touch (1.5 N, above the contact threshold, below the 5 N press) stays guarded
+    vz = _descend(InsertionController(cfg, None, None), lambda i: 1.5, 200)
+    assert min(vz) == pytest.approx(-0.001)
+    # once 5 N was read, a loss of contact may be followed at max_vz
+    vz = _descend(InsertionController(cfg, None, None), lambda i: 6.0 if i < 5 else 0.0, 200)
+    assert min(vz) == pytest.approx(-0.005)
+
+
+def test_first_contact_in_the_holes_keeps_the_zones_counted_from_the_start():
+    # loose pegs fall 10 mm untouched, then rub (f_z > 1 N): the end of the stroke must still be
+    # slowed at its depth from the start, not 21 mm further down
+    cfg = InsertionConfig(
+        method="A", slide_after_m=0.003, slide_until_m=0.016, finish_after_m=0.018
+    )
+    ctrl = InsertionController(cfg, None, None)
+    ctrl.reset(_obs_fx(0.0, 0.0))
+    z, i, speeds = 0.0, 0, []
+    while z > -0.019 and i < 20_000:
+        fz = 1.5 if z < -0.010 else 0.0  # contact only deep in the holes: the PD asks 7 mm/s
+        d = ctrl.step(_obs_fx(0.0, fz, 0.002 * (i + 1))).delta_pbar
+        z += d[2]
+        speeds.append((z, d[2] / 0.002))
+        i += 1
+    assert z <= -0.019  # the loop ran to the end of the stroke
+    # still the slide zone just after the rubbing starts (the bug: back to 5 mm/s there) ...
+    assert min(v for zz, v in speeds if -0.015 < zz < -0.011) == pytest.approx(-0.007)
+    # ... then max_vz below slide_until_m and finish_vz below finish_after_m, from the start
+    assert min(v for zz, v in speeds if -0.0175 < zz < -0.0165) == pytest.approx(-0.005)
+    assert min(v for zz, v in speeds if zz < -0.0182) == pytest.approx(-0.002)
+
+
+def test_finish_zone_config_errors():
+    with pytest.raises(ConfigError, match="finish_after_m"):
+        InsertionConfig(finish_after_m=0.0)
+    with pytest.raises(ConfigError, match="finish_vz"):
+        InsertionConfig(finish_vz=-1.0)

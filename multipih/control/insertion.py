@@ -84,12 +84,14 @@ class Regressor(Protocol):
 
 
 def _default_impedance() -> AdmittanceConfig:
-    # x: compliant in the equivalent plane (1 mm/s per N); y, α, γ: large inertia and damping;
+    # x: compliant in the equivalent plane (4 mm/s per N); y, α, γ: large inertia and damping;
     # β (IMC branch): a damper on the moment about the pivot; z is not used (PD force control).
+    # D_x = 250, D_y = 1000 (were 500, 3000): with the stiffer x, y the methods that turn by the
+    # GMR often ended flat on the bores' edges 0.05 mm off the holes (docs/stage3.md).
     return AdmittanceConfig(
         mass=(3.0, 10.0, 3.0, 0.1, 0.04, 0.1),
         stiffness=0.0,
-        damping=(500.0, 3000.0, 1000.0, 10.0, 5.0, 10.0),
+        damping=(250.0, 1000.0, 1000.0, 10.0, 5.0, 10.0),
         max_vel=(0.005, 0.002, 0.005, 0.02, 0.05, 0.02),
         max_wrench_error=(20.0, 20.0, 20.0, 1.0, 1.0, 1.0),
     )
@@ -108,8 +110,9 @@ class InsertionConfig:
         kd_tau_s: time constant of that low-pass [s] (an unfiltered derivative of a reading
             against a stiff contact makes a period-2 limit cycle).
         max_vz: speed limit along z [m/s].
-        approach_vz: downward speed limit until the first contact (a guarded move: a stiff arm
-            meeting the plate at ``max_vz`` makes an impact spike) [m/s].
+        approach_vz: downward speed limit until the reading f_z first reaches ``force_z_n``
+            (a guarded move: a stiff arm meeting the plate at ``max_vz`` makes an impact spike,
+            and at 2 mm/s a Q3 tip tilted by 9° wedged at a bore's edge with 60 N) [m/s].
         contact_force_n: the reading f_z that counts as the first contact [N].
         slide_vz: downward speed limit once the command has gone ``slide_after_m`` below the
             first-contact height (or below the start, without contact) — the pegs are then in
@@ -118,6 +121,11 @@ class InsertionConfig:
         slide_until_m: below this depth of the command (from the first contact) the speed limit
             is ``max_vz`` again, so that the plate does not reach the hole plate's top at
             ``slide_vz`` (set from CAD: l − 4 mm); ``None`` for no such limit [m].
+        finish_after_m: below this depth of the command (from the first contact) the downward
+            speed limit is ``finish_vz``: the peg plate meets the hole plate's top at the end of
+            the stroke, a stiff plate-on-plate contact (set from CAD: l − 2 mm; at 5 mm/s a plate
+            tilted by 0.5° met it with 51 N on Q2); ``None`` for no such zone [m].
+        finish_vz: that speed limit [m/s].
         impedance: admittance of x, y, α, β (IMC branch), γ; its z entry is unused.
         max_omega_y: limit on the regressor's |ω_y| [rad/s].
         press_out_n: from the first contact until the command is ``press_out_until_m`` below
@@ -139,11 +147,13 @@ class InsertionConfig:
     kd_z: float = 2e-5
     kd_tau_s: float = 0.05
     max_vz: float = 0.005
-    approach_vz: float = 0.002
+    approach_vz: float = 0.001
     contact_force_n: float = 1.0
     slide_vz: float = 0.015
     slide_after_m: float = 0.003
     slide_until_m: float | None = None
+    finish_after_m: float | None = None
+    finish_vz: float = 0.002
     impedance: AdmittanceConfig = field(default_factory=_default_impedance)
     max_omega_y: float = 0.05
     press_out_n: float = 0.0
@@ -171,6 +181,9 @@ class InsertionConfig:
         check_positive("slide_after_m", self.slide_after_m)
         if self.slide_until_m is not None:
             check_positive("slide_until_m", self.slide_until_m)
+        if self.finish_after_m is not None:
+            check_positive("finish_after_m", self.finish_after_m)
+        check_positive("finish_vz", self.finish_vz)
         check_positive("max_omega_y", self.max_omega_y)
         check_nonneg("press_out_n", self.press_out_n)
         check_positive("press_out_until_m", self.press_out_until_m)
@@ -296,6 +309,8 @@ class InsertionController(Controller):
         self._e_prev = math.nan
         self._de = 0.0
         self._touched = False
+        self._loaded = False  # f_z has reached force_z_n once
+        self._last_omega = 0.0
         self._z_travel = 0.0  # commanded z since reset [m]
         self._z_contact = 0.0  # ... at the first contact (0 until then)
         self._a_d = min(1.0, cfg.dt_s / cfg.kd_tau_s)
@@ -311,6 +326,8 @@ class InsertionController(Controller):
         self._e_prev = math.nan
         self._de = 0.0
         self._touched = False
+        self._loaded = False
+        self._last_omega = 0.0
         self._z_travel = 0.0
         self._z_contact = 0.0
 
@@ -387,21 +404,33 @@ class InsertionController(Controller):
             omega = float(v[4])
         lim = cfg.max_omega_y
         omega = lim if omega > lim else (-lim if omega < -lim else omega)
+        self._last_omega = omega
         # z: PD force control on the f_z error
         e = cfg.force_z_n - fz
         if not math.isnan(self._e_prev):
             self._de += self._a_d * ((e - self._e_prev) / self._dt - self._de)
         self._e_prev = e
         vz = -(cfg.kp_z * e + cfg.kd_z * self._de)
+        if not self._loaded and fz >= cfg.force_z_n:
+            self._loaded = True
         if not self._touched and fz >= cfg.contact_force_n:
             self._touched = True
-            self._z_contact = self._z_travel
+            if -self._z_travel < cfg.slide_after_m:
+                self._z_contact = self._z_travel
+            # else: the first contact came in the holes (loose pegs fall in untouched); the
+            # stroke's zones keep counting from the start, so the end is slowed where it should
         vmax = cfg.max_vz
         below = self._z_contact - self._z_travel
         until = math.inf if cfg.slide_until_m is None else cfg.slide_until_m
-        if cfg.slide_after_m < below < until:
+        finish = math.inf if cfg.finish_after_m is None else cfg.finish_after_m
+        if below >= finish:
+            vmin = -cfg.finish_vz  # the end of the stroke: the plates meet
+        elif cfg.slide_after_m < below < until:
             vmin = -cfg.slide_vz  # well below the first contact (or the start): in the holes
-        elif not self._touched:
+        elif not self._loaded and below <= cfg.slide_after_m:
+            # guarded until the press is first reached: a tilted tip that touches lightly and
+            # then slides down a chamfer must not be driven into the bore's edge at max_vz
+            # (measured, Q3 at −9.2°: 1.0 N at the touch, 54 N 40 ms later at 5 mm/s)
             vmin = -cfg.approach_vz
         else:
             vmin = -vmax
@@ -431,6 +460,11 @@ class InsertionController(Controller):
             self._n = n + 1
         self._k += 1
         return PoseIncrement(d)
+
+    @property
+    def last_omega_y(self) -> float:
+        """The rotation rate about Y_p̄ commanded by the last step (0 before the first) [rad/s]."""
+        return self._last_omega
 
     @property
     def log(self) -> InsertionLog:

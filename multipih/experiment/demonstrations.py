@@ -16,6 +16,13 @@ see the wrench the controller will see. Three patterns (the paper's): ``large_po
 [+6°, +10°], contact mode 1 on the hull pair's side), ``large_neg`` (θ0 in [−10°, −6°], contact
 mode 1 on the other side) and ``small`` (|θ0| ≤ 1.5°, mode 2, compliant insertion).
 
+**Corrections** (``record_demos(..., learner=(regressor, S))``, DAgger): the plate is driven
+by the learned skill itself (Algorithm 1, method E) while the teacher, watching, gives the ω_y it
+would have commanded; that label goes into ξ and the executed rate into ``omega_exec``. A skill
+fitted on the teacher's own demonstrations meets states the teacher never produced (its own
+slower turns leave f_x near 0 where the teacher's made it negative) and stalls there; labelled
+corrections from exactly those states fill the gap (docs/stage3.md).
+
 **The start state** (:func:`stage3_start`): after stage 2 the commanded {p̄} is aligned with the
 nominal hole frame, the peg plate sits on the tool with the residual tilt θ (the grasp error
 ``InitialDeviation.grasp_tilt_rad``; θ > 0 lifts the inner pegs), and the rotation pivot of the
@@ -24,20 +31,22 @@ position, off by ``offset_x_m`` along X_p (in the equivalent plane), with the lo
 any peg ``gap_m`` above the hole plate. The controller's z loop then brings the pegs into
 contact.
 
-**File format** (``.npz``, :func:`save_demos` / :func:`load_demos`), version 1:
+**File format** (``.npz``, :func:`save_demos` / :func:`load_demos`), version 2 (version 1
+files, without the last three keys, still load: every demonstration by the teacher):
 
 ==================  ==========  =============================================================
 key                 shape       meaning
 ==================  ==========  =============================================================
 ``format``          ()          the string ``"multipih.demos"``
-``version``         ()          1
+``version``         ()          2
 ``set_name``        ()          peg-hole set (e.g. ``"Q1"``)
 ``drive``           ()          ``"wrist"`` or ``"ur5e"``
 ``chamfer_mm``      ()          the hole-entry chamfer of the set as simulated [mm]
 ``n_segments``      ()          boxes per hole ring in the simulated scene
 ``pivot_pbar_m``    (3,)        the rotation pivot in {p̄} [m]
 ``columns``         (4,)        ``["f_x", "f_z", "m_y", "omega_y"]``
-``xi``              (n, 4)      ξ per step: reading f_x, f_z [N], m_y [N·m], command ω_y [rad/s]
+``xi``              (n, 4)      ξ per step: reading f_x, f_z [N], m_y [N·m], the teacher's
+                                ω_y [rad/s]
 ``t_s``             (n,)        time of each step [s]
 ``demo``            (n,)        demonstration index of each step (0..m−1, non-decreasing)
 ``wrench_pbar``     (n, 6)      the full reading per step
@@ -49,6 +58,9 @@ key                 shape       meaning
 ``seed``            (m,)        seed of each demonstration
 ``success``         (m,)        whether each ended with every peg in
 ``duration_s``      (m,)        its length [s]
+``omega_exec``      (n,)        the ω_y executed per step [rad/s] (= ξ's for the teacher)
+``driver``          (m,)        who drove: ``"teacher"`` or ``"learner"`` (a correction)
+``outcome``         (m,)        how the simulator ended it (``"success"``, ``"timeout"``, ...)
 ==================  ==========  =============================================================
 
 A truncated file, a foreign file, a missing key or a wrong shape raises
@@ -78,10 +90,13 @@ __all__ = [
     "COLUMNS",
     "DEMO_FORMAT_TAG",
     "DEMO_FORMAT_VERSION",
+    "DRIVERS",
     "PATTERNS",
     "PIVOTS",
     "DemoSet",
     "TeacherConfig",
+    "concat_demos",
+    "fit_mask",
     "insertion_config",
     "load_demos",
     "pivot_pbar_m",
@@ -92,7 +107,8 @@ __all__ = [
 ]
 
 DEMO_FORMAT_TAG = "multipih.demos"
-DEMO_FORMAT_VERSION = 1
+DEMO_FORMAT_VERSION = 2
+DRIVERS = ("teacher", "learner")
 COLUMNS = ("f_x", "f_z", "m_y", "omega_y")
 PATTERNS = ("large_pos", "large_neg", "small")
 
@@ -128,6 +144,7 @@ def insertion_config(
         seed=seed,
         pivot_pbar_m=pivot_pbar_m(peg_set, pivot),
         slide_until_m=max(peg_set.peg_length_m - 0.004, 0.004),
+        finish_after_m=max(peg_set.peg_length_m - 0.002, 0.002),
     )
 
 
@@ -229,6 +246,9 @@ class DemoSet:
     seed: np.ndarray
     success: np.ndarray
     duration_s: np.ndarray
+    omega_exec: np.ndarray
+    driver: np.ndarray
+    outcome: np.ndarray
     columns: tuple[str, ...] = field(default=COLUMNS)
 
     def __post_init__(self) -> None:
@@ -246,8 +266,19 @@ _PER_STEP = {
     "wrench_pbar": 6,
     "theta_true_rad": None,
     "depth_min_m": None,
+    "omega_exec": None,
 }
-_PER_DEMO = ("pattern", "theta0_rad", "offset_x_m", "seed", "success", "duration_s")
+_PER_DEMO = (
+    "pattern",
+    "theta0_rad",
+    "offset_x_m",
+    "seed",
+    "success",
+    "duration_s",
+    "driver",
+    "outcome",
+)
+_V2_KEYS = ("omega_exec", "driver", "outcome")
 
 
 def _check_shapes(d: dict[str, Any], where: str, err: type[Exception]) -> None:
@@ -272,13 +303,17 @@ def _check_shapes(d: dict[str, Any], where: str, err: type[Exception]) -> None:
         raise err(f"{where}: demo: expected non-decreasing indices in [0, {m[0] - 1}]")
     if not np.all(np.isfinite(xi)):
         raise err(f"{where}: xi: expected finite values")
+    bad = sorted(set(np.asarray(d["driver"]).astype(str).tolist()) - set(DRIVERS))
+    if bad:
+        raise err(f"{where}: driver: expected entries in {list(DRIVERS)}, got {bad}")
 
 
 def save_demos(demos: DemoSet, path: str | os.PathLike[str]) -> Path:
     """Write a :class:`DemoSet` in the documented ``.npz`` format."""
     p = Path(path)
     arrays = {k: np.asarray(getattr(demos, k)) for k in (*_PER_STEP, *_PER_DEMO)}
-    arrays["pattern"] = np.asarray(demos.pattern, dtype=str)
+    for k in ("pattern", "driver", "outcome"):
+        arrays[k] = np.asarray(getattr(demos, k), dtype=str)
     with open(p, "wb") as f:
         np.savez_compressed(
             f,
@@ -326,22 +361,36 @@ def load_demos(path: str | os.PathLike[str]) -> DemoSet:
                         f"{p}: not a multipih demonstrations file (expected format "
                         f"{DEMO_FORMAT_TAG!r}; keys: {sorted(files)})"
                     )
-                missing = [k for k in need if k not in files]
-                if missing:
-                    raise DataFormatError(f"{p}: missing key(s) {missing}")
+                if "version" not in files:
+                    raise DataFormatError(f"{p}: missing key(s) ['version']")
                 version = int(data["version"][()])
-                if version != DEMO_FORMAT_VERSION:
+                if version not in (1, DEMO_FORMAT_VERSION):
                     raise DataFormatError(
                         f"{p}: unsupported demonstrations version {version} "
-                        f"(expected {DEMO_FORMAT_VERSION})"
+                        f"(expected 1 or {DEMO_FORMAT_VERSION})"
                     )
-                d = {k: data[k] for k in need}
+                want = (
+                    need
+                    if version == DEMO_FORMAT_VERSION
+                    else tuple(k for k in need if k not in _V2_KEYS)
+                )
+                missing = [k for k in want if k not in files]
+                if missing:
+                    raise DataFormatError(f"{p}: missing key(s) {missing}")
+                d = {k: data[k] for k in want}
     except DataFormatError:
         raise
     except FileNotFoundError:
         raise DataFormatError(f"{p}: no such file") from None
     except (zipfile.BadZipFile, EOFError, OSError, ValueError, KeyError, TypeError) as exc:
         raise DataFormatError(f"{p}: truncated or not an .npz file ({exc})") from None
+    if version == 1:  # every demonstration by the teacher; the executed ω_y is ξ's
+        m1 = np.asarray(d["pattern"]).shape
+        xi1 = np.asarray(d["xi"])
+        ok = xi1.ndim == 2 and xi1.shape[1] == 4
+        d["omega_exec"] = xi1[:, 3] if ok else np.zeros(xi1.shape[:1])
+        d["driver"] = np.full(m1, "teacher")
+        d["outcome"] = np.where(np.asarray(d["success"], dtype=bool), "success", "unknown")
     cols = tuple(str(c) for c in d["columns"])
     if cols != COLUMNS:
         raise DataFormatError(f"{p}: columns: expected {list(COLUMNS)}, got {list(cols)}")
@@ -368,11 +417,19 @@ def load_demos(path: str | os.PathLike[str]) -> DemoSet:
         seed=d["seed"].astype(np.int64),
         success=d["success"].astype(bool),
         duration_s=d["duration_s"].astype(float),
+        omega_exec=np.asarray(d["omega_exec"]).astype(float),
+        driver=np.asarray(d["driver"]).astype(str),
+        outcome=np.asarray(d["outcome"]).astype(str),
     )
 
 
 def _one_demo(
-    sim: Sim, peg_set: PegHoleSet, teacher: TeacherConfig, pattern: str, seed: int
+    sim: Sim,
+    peg_set: PegHoleSet,
+    teacher: TeacherConfig,
+    pattern: str,
+    seed: int,
+    learner: tuple[Any, Any] | None = None,
 ) -> dict[str, Any]:
     rng = np.random.default_rng(seed)
     lo, hi = teacher.large_deg
@@ -389,7 +446,10 @@ def _one_demo(
     gain = rng.uniform(*teacher.gain_per_s)
     sigma = math.radians(teacher.tremor_deg_s)
     obs = sim.reset(seed=seed, deviation=stage3_start(peg_set, theta0, offset))
-    ctrl = InsertionController(insertion_config(peg_set, "A", seed))
+    if learner is None:
+        ctrl = InsertionController(insertion_config(peg_set, "A", seed))
+    else:  # a correction: the learned skill drives, the teacher only labels
+        ctrl = InsertionController(insertion_config(peg_set, "E", seed), learner[0], learner[1])
     ctrl.reset(obs)
     a = sim.dt_s / teacher.tremor_tau_s
     tremor = 0.0
@@ -406,10 +466,16 @@ def _one_demo(
             omega = -math.copysign(min(rate, gain * abs(theta)), theta) + tremor
         else:
             omega = 0.0
+        if learner is None:
+            inc = ctrl.step_with_omega(obs, omega)
+        else:
+            inc = ctrl.step(obs)
         if k % teacher.record_every == 0:
             w = obs.wrench_pbar
-            rows.append((obs.t_s, w.copy(), omega, theta, float(gt.peg_depth_m.min())))
-        obs = sim.step(ctrl.step_with_omega(obs, omega))
+            rows.append(
+                (obs.t_s, w.copy(), omega, theta, float(gt.peg_depth_m.min()), ctrl.last_omega_y)
+            )
+        obs = sim.step(inc)
         k += 1
     t = np.array([r[0] for r in rows])
     w6 = np.array([r[1] for r in rows])
@@ -420,10 +486,12 @@ def _one_demo(
         "xi": np.column_stack([w6[:, 0], w6[:, 2], w6[:, 4], om]),
         "theta_true_rad": np.array([r[3] for r in rows]),
         "depth_min_m": np.array([r[4] for r in rows]),
+        "omega_exec": np.array([r[5] for r in rows]),
         "theta0_rad": theta0,
         "offset_x_m": offset,
         "success": sim.outcome.success,
         "duration_s": sim.outcome.t_s,
+        "outcome": sim.outcome.kind.value,
     }
 
 
@@ -435,8 +503,14 @@ def record_demos(
     seed: int = 0,
     sensor: SensorConfig | None = None,
     n_segments: int = 16,
+    learner: tuple[Any, Any] | None = None,
 ) -> DemoSet:
-    """Run the teacher's demonstrations of every pattern on one set (seeded)."""
+    """Run the teacher's demonstrations of every pattern on one set (seeded).
+
+    With ``learner = (regressor, S)`` they are corrections: the skill (Algorithm 1, method E,
+    with that regressor and compliant set) drives and the teacher's ω_y is only recorded (ξ's
+    last column; ``driver = "learner"``).
+    """
     tc = teacher or TeacherConfig()
     sim = Sim(
         peg_set,
@@ -450,7 +524,7 @@ def record_demos(
     i = 0
     for pattern in PATTERNS:
         for _ in range(tc.n_per_pattern):
-            rec = _one_demo(sim, peg_set, tc, pattern, int(seeds[i]))
+            rec = _one_demo(sim, peg_set, tc, pattern, int(seeds[i]), learner)
             rec["seed"] = int(seeds[i])
             per.append(rec)
             pats.append(pattern)
@@ -470,5 +544,55 @@ def record_demos(
         seed=np.array([r["seed"] for r in per], dtype=np.int64),
         success=np.array([r["success"] for r in per], dtype=bool),
         duration_s=np.array([r["duration_s"] for r in per]),
+        driver=np.full(len(per), "teacher" if learner is None else "learner"),
+        outcome=np.array([r["outcome"] for r in per]),
         **cat,  # type: ignore[arg-type]
     )
+
+
+def concat_demos(first: DemoSet, *more: DemoSet) -> DemoSet:
+    """One set of demonstrations from several of the same scene (e.g. demonstrations followed by
+    corrections); the demonstration indices of the later ones are shifted.
+
+    Raises:
+        ConfigError: If the sets differ in set, drive, chamfer, ring segments or pivot.
+    """
+    parts = (first, *more)
+    for d in more:
+        same = (
+            d.set_name == first.set_name
+            and d.drive == first.drive
+            and abs(d.chamfer_mm - first.chamfer_mm) < 1e-12
+            and d.n_segments == first.n_segments
+            and np.allclose(d.pivot_pbar_m, first.pivot_pbar_m)
+        )
+        if not same:
+            raise ConfigError(
+                f"concat_demos: expected demonstrations of one scene, got {first.set_name}/"
+                f"{first.drive}/{first.chamfer_mm} mm/{first.n_segments} and {d.set_name}/"
+                f"{d.drive}/{d.chamfer_mm} mm/{d.n_segments}"
+            )
+    shift = np.cumsum([0] + [p.n_demos for p in parts[:-1]])
+    cat: dict[str, Any] = {
+        k: np.concatenate([getattr(p, k) for p in parts]) for k in (*_PER_STEP, *_PER_DEMO)
+    }
+    cat["demo"] = np.concatenate([p.demo + o for p, o in zip(parts, shift, strict=True)])
+    return DemoSet(
+        set_name=first.set_name,
+        drive=first.drive,
+        chamfer_mm=first.chamfer_mm,
+        n_segments=first.n_segments,
+        pivot_pbar_m=first.pivot_pbar_m,
+        **cat,
+    )
+
+
+def fit_mask(demos: DemoSet) -> np.ndarray:
+    """The recorded steps a skill is fitted on: every step of the teacher's successful
+    demonstrations (a failed one is discarded, as a person's would be) and of every correction
+    the simulator did not stop for force (a correction that stalled until the time limit is
+    where the labels are needed most)."""
+    per_demo = np.where(
+        demos.driver == "teacher", demos.success, demos.outcome != "force_limit"
+    ).astype(bool)
+    return per_demo[demos.demo]

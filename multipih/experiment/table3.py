@@ -35,7 +35,9 @@ from multipih.control.insertion import (
 )
 from multipih.exceptions import DataFormatError
 from multipih.experiment.demonstrations import (
+    DemoSet,
     TeacherConfig,
+    fit_mask,
     insertion_config,
     load_demos,
     pivot_pbar_m,
@@ -55,7 +57,16 @@ from multipih.learning import (
 from multipih.model import SceneConfig
 from multipih.sim import SensorConfig, Sim, SimConfig
 
-__all__ = ["PAPER", "add_arguments", "fit_set", "run", "summarise", "trial", "trial_specs"]
+__all__ = [
+    "PAPER",
+    "add_arguments",
+    "fit_demos",
+    "fit_set",
+    "run",
+    "summarise",
+    "trial",
+    "trial_specs",
+]
 
 # The paper's Table III: (successes, ATC, SDTC, MTC) per set and method.
 PAPER: dict[str, dict[str, tuple[int, float, float, float]]] = {
@@ -116,6 +127,20 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 # -- learning -----------------------------------------------------------------------------
 
 
+def fit_demos(demos: DemoSet, seed: int) -> tuple[Any, Any, np.ndarray, np.ndarray]:
+    """The GMM (K by BIC) and the compliant set S of a set of demonstrations.
+
+    Returns:
+        (the :class:`~multipih.learning.GMMFit`, the grouping, the mask of the recorded steps
+        used (:func:`~multipih.experiment.demonstrations.fit_mask`), the samples fitted).
+    """
+    keep = (demos.depth_min_m < MAX_DEPTH_FOR_FIT_M) & fit_mask(demos)
+    xi = demos.xi[keep][::FIT_EVERY]
+    fit = fit_gmm(xi, k_range=K_RANGE, rng=seed, n_init=2)
+    groups = select_compliant_set(fit, GROUPING)
+    return fit, groups, keep, xi
+
+
 def fit_set(
     demos_path: Path,
     set_name: str,
@@ -153,11 +178,7 @@ def fit_set(
             f"{demos.pivot_pbar_m}, {demos.n_segments} ring segments; this run uses "
             f"{ps.chamfer_mm} mm, {pivot}, {n_segments}"
         )
-    # a demonstration the teacher failed (the simulator stopped it) is discarded, as a person's
-    keep = (demos.depth_min_m < MAX_DEPTH_FOR_FIT_M) & demos.success[demos.demo]
-    xi = demos.xi[keep][::FIT_EVERY]
-    fit = fit_gmm(xi, k_range=K_RANGE, rng=seed, n_init=2)
-    groups = select_compliant_set(fit, GROUPING)
+    fit, groups, keep, xi = fit_demos(demos, seed)
     model_path = out / f"gmm_{set_name}.npz"
     fit.model.save(model_path)
     _write_table2(out / f"gmm_{set_name}.md", set_name, fit, groups, xi.shape[0], demos)
@@ -178,13 +199,19 @@ def fit_set(
 
 def _write_table2(path: Path, set_name: str, fit: Any, groups: Any, n: int, demos: Any) -> None:
     m = fit.model
+    teacher = demos.driver == "teacher"
+    n_teacher = int(teacher.sum())
+    n_teacher_ok = int((teacher & demos.success).sum())
+    n_corr_used = int((~teacher & (demos.outcome != "force_limit")).sum())
     lines = [
         f"# GMM of set {set_name} (the form of the paper's Table II)",
         "",
-        f"{demos.n_demos} demonstrations ({', '.join(sorted(set(demos.pattern.tolist())))}; "
-        f"{int(demos.success.sum())} succeeded and are used), "
+        f"{demos.n_demos} demonstrations ({', '.join(sorted(set(demos.pattern.tolist())))}): "
+        f"{n_teacher} by the teacher ({n_teacher_ok} succeeded and are used) and "
+        f"{demos.n_demos - n_teacher} corrections (the skill drives, the teacher labels ω_y; "
+        f"{n_corr_used} used: all but those stopped for force), "
         f"{n} samples of ξ = (f_x [N], f_z [N], m_y [N·m], ω_y [rad/s]) in the constrained "
-        f"space and the slide-in (every recorded step of every demonstration). K = {fit.k} by BIC.",
+        f"space and the slide-in (every 4th recorded step of those used). K = {fit.k} by BIC.",
         "",
         "| G | prior π | μ f_x [N] | μ f_z [N] | μ m_y [N·m] | μ ω_y [rad/s] | group | in S |",
         "|---|---|---|---|---|---|---|---|",
