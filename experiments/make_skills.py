@@ -29,7 +29,9 @@ ROOT = Path(__file__).resolve().parent.parent
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--sets", nargs="+", default=["Q1", "Q2", "Q3"])
-    ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument(
+        "--seed", type=int, default=2026, help="the fit's seed (table3's default: the same GMM)"
+    )
     args = ap.parse_args()
     for name in args.sets:
         demos_path = ROOT / "demos" / f"{name}.npz"
