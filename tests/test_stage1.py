@@ -26,7 +26,7 @@ from multipih.experiment.stage1 import (
 from multipih.geometry import PegHoleSet
 from multipih.geometry.transforms import make_T, rotx, roty, rotz, so3_exp
 from multipih.model import SceneConfig
-from multipih.sim import InitialDeviation, SensorConfig, Sim, SimConfig
+from multipih.sim import InitialDeviation, Observation, SensorConfig, Sim, SimConfig
 
 
 @pytest.fixture(scope="session")
@@ -175,3 +175,84 @@ def test_summary_counts_false_reached_separately() -> None:
     assert s["declaration_agreement_rate"] == 0.75
     assert s["time_mean_s"] == 4.0 and s["time_min_s"] == 3.0
     assert s["peak_force_n"] == 9.0
+
+
+def _run_synthetic(ctl: ContactAdjustmentController, reading, t_end: float) -> list[float]:
+    """Step the controller against a scripted reading (no simulator); returns the times."""
+    dt = ctl.config.dt_s
+    T = np.eye(4)
+    times = []
+    for k in range(round(t_end / dt)):
+        t = k * dt
+        obs = Observation(
+            t_s=t,
+            wrench_pbar=np.asarray(reading(ctl), dtype=float),
+            T_world_flange=T,
+            T_world_pbar=T,
+            q=np.zeros(6),
+            qd=np.zeros(6),
+        )
+        ctl.step(obs)
+        times.append(t)
+        if ctl.reached:
+            break
+    return times
+
+
+def _pressed(ctl: ContactAdjustmentController) -> np.ndarray:
+    """The wanted press without the probe offset."""
+    return np.array([-ctl.press_out_n, 0.0, ctl.config.press_down_n, 0.0, 0.0, 0.0])
+
+
+def test_probe_declares_against_a_contact_that_holds() -> None:
+    """A contact that supplies whatever is pushed (reading = wanted, probe offsets included)
+    passes the seat, align and probe phases and is declared after one full probe cycle."""
+    cfg = ContactAdjustmentConfig()
+    ctl = ContactAdjustmentController(cfg, np.eye(4))
+    _run_synthetic(
+        ctl, lambda c: c.wrench_wanted if c.phase is not Phase.APPROACH else _pressed(c), 12.0
+    )
+    assert ctl.reached, ctl.phase_log
+    phases = [p for _, p in ctl.phase_log]
+    assert phases == ["seat", "align", "probe", "reached"]
+    t_probe = ctl.phase_log[2][0]
+    period = 2 * cfg.probe_s + cfg.probe_settle_s
+    assert ctl.t_reached_s == pytest.approx(t_probe + 3 * period, abs=3 * cfg.dt_s)
+    # one period of lag at each offset step is all that moves
+    free_rot = cfg.probe_s * cfg.probe_moment_nm / cfg.damping_rot_probe_nms_rad
+    free_y = cfg.probe_s * cfg.probe_force_n / cfg.damping_lin_ns_m
+    limits = 0.1 * cfg.probe_max_fraction * np.array([free_rot, free_rot, free_y])
+    assert np.all(ctl.probe_excursions < limits)
+    assert np.all(np.abs(ctl.probe_drift) < limits)
+
+
+def test_probe_gives_up_at_the_first_axis_that_yields() -> None:
+    """In the probe phase the reading ignores the offset (free motion): the first probed
+    axis fails and the controller returns to the align phase without finishing the cycle."""
+    cfg = ContactAdjustmentConfig()
+    ctl = ContactAdjustmentController(cfg, np.eye(4))
+
+    def reading(c: ContactAdjustmentController) -> np.ndarray:
+        return _pressed(c) if c.phase in (Phase.APPROACH, Phase.PROBE) else c.wrench_wanted
+
+    _run_synthetic(ctl, reading, 8.0)
+    assert not ctl.reached
+    log = ctl.phase_log
+    i = [p for _, p in log].index("probe")
+    assert log[i + 1][1] == "align"
+    period = 2 * cfg.probe_s + cfg.probe_settle_s
+    assert log[i + 1][0] - log[i][0] == pytest.approx(period, abs=3 * cfg.dt_s)
+    free = cfg.probe_s * cfg.probe_moment_nm / cfg.damping_rot_probe_nms_rad
+    assert ctl.probe_excursions[0] == pytest.approx(free, rel=0.05)
+
+
+def test_probe_admittance_keeps_the_discrete_update_stable() -> None:
+    cfg = ContactAdjustmentConfig(damping_rot_probe_nms_rad=20.0)
+    adm = cfg.admittance(probe=True)
+    assert adm.damping[3] == 20.0 and adm.damping[5] == 20.0
+    assert adm.mass[3] >= 20.0 * cfg.dt_s
+    assert cfg.admittance().damping[3] == cfg.damping_rot_nms_rad
+    with pytest.raises(ConfigError, match="decl_filter_tau_s"):
+        ContactAdjustmentConfig(decl_filter_tau_s=-0.1)
+    with pytest.raises(ConfigError, match="probe_max_drift_rad"):
+        ContactAdjustmentConfig(probe_max_drift_rad=-1.0)

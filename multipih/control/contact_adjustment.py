@@ -87,6 +87,11 @@ class ContactAdjustmentConfig:
         damping_rot_seat_nms_rad: the same in the seat phase; large enough that a one-peg
             contact stays loaded while the other peg comes down (docs/stage1.md) [N·m·s/rad].
         damping_y_seat_ns_m: damping along Y_p̄ in the seat phase [N·s/m].
+        damping_rot_probe_nms_rad: the out-of-plane rotations' damping in the probe and
+            reached phases [N·m·s/rad]: higher than in the align phase, which stops the UR5e's
+            small limit cycle against the stiff constrained state (at large θ it lifted a peg
+            off its inward rim and made the true state yield to the probe). Its inertia is
+            raised with it to keep (D/M)·dt <= 1.
         max_speed_m_s: translational speed limit in contact [m/s].
         max_rate_rad_s: rotation rate limit in contact [rad/s].
         max_force_error_n: force error clip [N].
@@ -113,6 +118,13 @@ class ContactAdjustmentConfig:
         probe_settle_s: pause after each axis's probe [s].
         probe_max_fraction: a probe passes when the motion it causes stays below this fraction
             of the motion it would cause in free space (offset / damping × probe_s).
+        probe_max_drift_rad: the commanded roll and yaw may drift by at most this over a whole
+            probe cycle (end against start) [rad]; 0 = not tested. A state that creeps
+            (a peg sliding down its outward rim) passes each short probe but drifts.
+        probe_max_drift_m: the same for the translation along Y_p̄ [m]; 0 = not tested.
+        decl_filter_tau_s: time constant of the slower low-pass the declaration's residual
+            test uses (align and probe phases) [s]; 0 = the phase tests' ``filter_tau_s``.
+            It averages out the small contact chatter of the stiff constrained state.
         dt_s: control period [s].
     """
 
@@ -126,6 +138,7 @@ class ContactAdjustmentConfig:
     damping_rot_nms_rad: float = 3.0
     damping_rot_seat_nms_rad: float = 3.0
     damping_y_seat_ns_m: float = 6000.0
+    damping_rot_probe_nms_rad: float = 6.0
     max_speed_m_s: float = 0.005
     max_rate_rad_s: float = 0.1
     max_force_error_n: float = 20.0
@@ -148,6 +161,9 @@ class ContactAdjustmentConfig:
     probe_s: float = 0.4
     probe_settle_s: float = 0.2
     probe_max_fraction: float = 0.35
+    probe_max_drift_rad: float = 0.0
+    probe_max_drift_m: float = 0.0
+    decl_filter_tau_s: float = 0.2
     dt_s: float = 0.002
 
     def __post_init__(self) -> None:
@@ -167,6 +183,7 @@ class ContactAdjustmentConfig:
             "damping_rot_nms_rad",
             "damping_rot_seat_nms_rad",
             "damping_y_seat_ns_m",
+            "damping_rot_probe_nms_rad",
             "max_speed_m_s",
             "max_rate_rad_s",
             "max_force_error_n",
@@ -189,7 +206,13 @@ class ContactAdjustmentConfig:
             "dt_s",
         ):
             object.__setattr__(self, name, check_positive(name, getattr(self, name)))
-        for name in ("probe_moment_nm", "probe_force_n"):
+        for name in (
+            "probe_moment_nm",
+            "probe_force_n",
+            "probe_max_drift_rad",
+            "probe_max_drift_m",
+            "decl_filter_tau_s",
+        ):
             object.__setattr__(self, name, check_nonneg(name, getattr(self, name)))
         if self.pivot not in PIVOTS:
             raise ConfigError(f"pivot: expected one of {list(PIVOTS)}, got {self.pivot!r}")
@@ -200,16 +223,21 @@ class ContactAdjustmentConfig:
             )
         self.admittance().check_stable()
         self.admittance(seat=True).check_stable()
+        self.admittance(probe=True).check_stable()
 
     @property
     def wrench_des_pbar(self) -> np.ndarray:
         """The wanted reading (f_x, f_y, f_z, m_x, m_y, m_z) with the full press [N, N·m]."""
         return np.array([-self.press_out_n, 0.0, self.press_down_n, 0.0, 0.0, 0.0])
 
-    def admittance(self, seat: bool = False) -> AdmittanceConfig:
-        """The admittance that runs in contact (force tracking, K = 0 on every axis)."""
+    def admittance(self, seat: bool = False, probe: bool = False) -> AdmittanceConfig:
+        """The admittance that runs in contact (force tracking, K = 0 on every axis): of the
+        seat phase, of the probe and reached phases, or (default) of the align phase."""
         ml, dl, mr = self.mass_lin_kg, self.damping_lin_ns_m, self.mass_rot_kgm2
         dr = self.damping_rot_seat_nms_rad if seat else self.damping_rot_nms_rad
+        if probe:
+            dr = self.damping_rot_probe_nms_rad
+            mr = max(mr, dr * self.dt_s)
         dy = self.damping_y_seat_ns_m if seat else dl
         my = max(ml, dy * self.dt_s)  # keeps (D/M)·dt <= 1 on a heavily damped axis
         return AdmittanceConfig(
@@ -250,6 +278,7 @@ class ContactAdjustmentController(Controller):
         t_contact_s: time the approach ended (``None`` before).
         t_reached_s: time the constrained state was declared (``None`` before).
         probe_excursions: the last probe cycle's excursion per probed axis [rad, rad, m].
+        probe_drift: the last full cycle's drift of the commanded pose (roll, yaw, y).
     """
 
     def __init__(self, config: ContactAdjustmentConfig, T_world_h: np.ndarray) -> None:
@@ -264,9 +293,12 @@ class ContactAdjustmentController(Controller):
         self.T_world_h = T.copy()
         self._adm_seat = AdmittanceController(config.admittance(seat=True))
         self._adm_align = AdmittanceController(config.admittance())
+        self._adm_probe = AdmittanceController(config.admittance(probe=True))
         self._adm = self._adm_seat
         self._wdes = config.wrench_des_pbar
         self._alpha = 1.0 - math.exp(-config.dt_s / config.filter_tau_s)
+        tau_d = config.decl_filter_tau_s or config.filter_tau_s
+        self._alpha_decl = 1.0 - math.exp(-config.dt_s / tau_d)
         self.reset()
 
     # -- state --------------------------------------------------------------------------------
@@ -281,8 +313,10 @@ class ContactAdjustmentController(Controller):
         self._adm = self._adm_seat
         self._adm_seat.reset()
         self._adm_align.reset()
+        self._adm_probe.reset()
         self._pivot_pbar = np.zeros(3)
         self._w_filt = np.zeros(6)
+        self._w_decl = np.zeros(6)
         self._v_filt = np.zeros(6)
         self._v = np.zeros(6)
         self._ok_since: float | None = None
@@ -296,6 +330,9 @@ class ContactAdjustmentController(Controller):
         self._wdes_now = self._wdes.copy()
         self._probe_lo = np.full(3, np.inf)
         self._probe_hi = np.full(3, -np.inf)
+        self.probe_drift = np.full(3, np.nan)
+        self._probe_x0 = np.zeros(6)
+        self._probe_axis = 0
 
     @property
     def reached(self) -> bool:
@@ -310,6 +347,11 @@ class ContactAdjustmentController(Controller):
     def filtered_wrench(self) -> np.ndarray:
         """The low-passed reading about the pivot (f, m_c) [N, N·m]."""
         return self._w_filt.copy()
+
+    @property
+    def wrench_wanted(self) -> np.ndarray:
+        """The reading the admittance tracks now: the press and any probe offset [N, N·m]."""
+        return self._wdes_now.copy()
 
     @property
     def press_out_n(self) -> float:
@@ -346,6 +388,7 @@ class ContactAdjustmentController(Controller):
             self._start_seat(obs)
         wc = self._about_pivot(w)
         self._w_filt += self._alpha * (wc - self._w_filt)
+        self._w_decl += self._alpha_decl * (wc - self._w_decl)
         wdes = self._wdes.copy()
         wa = wc.copy()
         if self.phase is Phase.SEAT:
@@ -391,6 +434,7 @@ class ContactAdjustmentController(Controller):
         else:
             self._pivot_pbar = np.zeros(3)
         self._w_filt = self._about_pivot(np.asarray(obs.wrench_pbar, dtype=float))
+        self._w_decl = self._w_filt.copy()
         self._adm.reset()
         self._adm.set_velocity(self._v)
         self._v_filt = self._v.copy()
@@ -398,7 +442,7 @@ class ContactAdjustmentController(Controller):
 
     def _residuals_ok(self, seat: bool) -> bool:
         cfg = self.config
-        w = self._w_filt
+        w = self._w_filt if seat else self._w_decl
         if seat:
             return (
                 abs(w[3]) < cfg.seat_tol_moment_nm
@@ -436,14 +480,17 @@ class ContactAdjustmentController(Controller):
         return t - self._ok_since >= hold_s - 1e-9
 
     def _probe_period(self) -> float:
+        """One probed axis: + offset for probe_s, − offset for probe_s, a pause."""
         return 2.0 * self.config.probe_s + self.config.probe_settle_s
 
     def _probe_offset(self, t: float) -> np.ndarray:
         cfg = self.config
         tau = t - self._t_phase
-        k = int(tau // self._probe_period()) % len(PROBE_AXES)
-        r = tau % self._probe_period()
+        k = int(tau // self._probe_period())
+        r = tau - k * self._probe_period()
         out = np.zeros(6)
+        if k >= len(PROBE_AXES):
+            return out
         axis = PROBE_AXES[k]
         amp = cfg.probe_force_n if axis < 3 else cfg.probe_moment_nm
         if r < cfg.probe_s:
@@ -481,12 +528,29 @@ class ContactAdjustmentController(Controller):
         elif self.phase is Phase.PROBE:
             self._probe_update(t)
 
+    def _switch(self, adm: AdmittanceController) -> None:
+        """Run ``adm`` from now on, starting at the current commanded velocity."""
+        v = self._adm.v.copy()
+        adm.reset()
+        adm.set_velocity(v)
+        self._adm = adm
+
     def _start_probe(self, t: float) -> None:
+        self._switch(self._adm_probe)
         self.phase = Phase.PROBE
         self._t_phase = t
         self._ok_since = None
         self._probe_lo[:] = np.inf
         self._probe_hi[:] = -np.inf
+        self._probe_x0 = self._adm.x.copy()
+        self._probe_axis = 0
+
+    def _free_motion(self, k: int) -> float:
+        """What the probe offset on axis PROBE_AXES[k] would move in free space in probe_s."""
+        cfg = self.config
+        if PROBE_AXES[k] < 3:
+            return cfg.probe_s * cfg.probe_force_n / cfg.damping_lin_ns_m
+        return cfg.probe_s * cfg.probe_moment_nm / cfg.damping_rot_probe_nms_rad
 
     def _probe_update(self, t: float) -> None:
         cfg = self.config
@@ -494,34 +558,43 @@ class ContactAdjustmentController(Controller):
         tau = t - self._t_phase
         per = self._probe_period()
         k = int(tau // per)
-        r = tau % per
-        if k >= len(PROBE_AXES):
-            # a full cycle: judge it
-            exc = self._probe_hi - self._probe_lo
-            self.probe_excursions = exc.copy()
-            self.n_probe_cycles += 1
-            limits = (
-                cfg.probe_max_fraction
-                * cfg.probe_s
-                * np.array(
-                    [
-                        cfg.probe_moment_nm / cfg.damping_rot_nms_rad,
-                        cfg.probe_moment_nm / cfg.damping_rot_nms_rad,
-                        cfg.probe_force_n / cfg.damping_lin_ns_m,
-                    ]
-                )
-            )
-            if np.all(exc < limits) and self._residuals_ok(seat=False):
-                self.phase = Phase.REACHED
-                self.t_reached_s = t
-            else:
-                # something moved: let it settle, then probe again
-                self.phase = Phase.ALIGN
-                self._t_align = t - cfg.press_ramp_s
-                self._ok_since = None
-                self._x_hist = []
-            return
-        if r < 2.0 * cfg.probe_s:
+        if k != self._probe_axis:
+            # an axis finished: judge it; a failed axis ends the cycle at once
+            k0 = self._probe_axis
+            self.probe_excursions[k0] = self._probe_hi[k0] - self._probe_lo[k0]
+            if self.probe_excursions[k0] >= cfg.probe_max_fraction * self._free_motion(k0):
+                self._probe_failed(t)
+                return
+            self._probe_axis = k
+            if k >= len(PROBE_AXES):
+                self._probe_judge_cycle(t, x)
+                return
+        if tau - k * per < 2.0 * cfg.probe_s:
             axis = PROBE_AXES[k]
             self._probe_lo[k] = min(self._probe_lo[k], float(x[axis]))
             self._probe_hi[k] = max(self._probe_hi[k], float(x[axis]))
+
+    def _probe_judge_cycle(self, t: float, x: np.ndarray) -> None:
+        """Every axis passed: declare if the residuals are still small and the pose did not
+        drift over the cycle."""
+        cfg = self.config
+        dx = x - self._probe_x0
+        self.probe_drift = np.array([dx[3], dx[5], dx[1]])
+        drift_ok = (
+            cfg.probe_max_drift_rad <= 0.0 or max(abs(dx[3]), abs(dx[5])) < cfg.probe_max_drift_rad
+        ) and (cfg.probe_max_drift_m <= 0.0 or abs(dx[1]) < cfg.probe_max_drift_m)
+        if drift_ok and self._residuals_ok(seat=False):
+            self.n_probe_cycles += 1
+            self.phase = Phase.REACHED
+            self.t_reached_s = t
+        else:
+            self._probe_failed(t)
+
+    def _probe_failed(self, t: float) -> None:
+        """Something moved: let it settle in the align phase, then probe again."""
+        self.n_probe_cycles += 1
+        self._switch(self._adm_align)
+        self.phase = Phase.ALIGN
+        self._t_align = t - self.config.press_ramp_s
+        self._ok_since = None
+        self._x_hist = []

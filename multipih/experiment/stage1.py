@@ -356,6 +356,8 @@ def stage1_trial(spec: dict[str, Any]) -> dict[str, Any]:
         "first_contact_hull_pegs": first_contact,
         "phase_log": [[round(a, 3), b] for a, b in ctl.phase_log],
         "probe_cycles": ctl.n_probe_cycles,
+        "probe_excursions": [float(v) for v in ctl.probe_excursions],
+        "probe_drift": [float(v) for v in ctl.probe_drift],
         "peak_force_n": peak_f,
         "peak_force_true_n": peak_f_true,
         "sim_s": obs.t_s,
