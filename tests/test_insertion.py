@@ -269,7 +269,11 @@ def test_first_contact_in_the_holes_keeps_the_zones_counted_from_the_start():
     # loose pegs fall 10 mm untouched, then rub (f_z > 1 N): the end of the stroke must still be
     # slowed at its depth from the start, not 21 mm further down
     cfg = InsertionConfig(
-        method="A", slide_after_m=0.003, slide_until_m=0.016, finish_after_m=0.018
+        method="A",
+        slide_after_m=0.003,
+        slide_until_m=0.016,
+        finish_after_m=0.018,
+        contact_within_m=0.003,
     )
     ctrl = InsertionController(cfg, None, None)
     ctrl.reset(_obs_fx(0.0, 0.0))
@@ -293,3 +297,28 @@ def test_finish_zone_config_errors():
         InsertionConfig(finish_after_m=0.0)
     with pytest.raises(ConfigError, match="finish_vz"):
         InsertionConfig(finish_vz=-1.0)
+
+
+def test_without_contact_within_the_zones_count_from_the_first_contact():
+    # the strategy's stage 3 starts a few mm up: no slide in free space, and a first contact
+    # 4 mm down is the start of the stroke (the finish zone 18 mm below it, not below the start)
+    cfg = InsertionConfig(
+        method="A", slide_after_m=0.003, slide_until_m=0.016, finish_after_m=0.018
+    )
+    ctrl = InsertionController(cfg, None, None)
+    ctrl.reset(_obs_fx(0.0, 0.0))
+    z, i, speeds, hit = 0.0, 0, [], None
+    while z > -0.023 and i < 40_000:
+        if hit is None and z <= -0.004:
+            hit = i  # the tips land 4 mm below the start: 6 N for three periods, then rubbing
+        fz = 0.0 if hit is None else (6.0 if i < hit + 3 else 1.5)
+        d = ctrl.step(_obs_fx(0.0, fz, 0.002 * (i + 1))).delta_pbar
+        z += d[2]
+        speeds.append((z, d[2] / 0.002))
+        i += 1
+    assert z <= -0.023
+    assert min(v for zz, v in speeds if zz > -0.0039) == pytest.approx(-0.001)  # guarded
+    assert min(v for zz, v in speeds if -0.019 < zz < -0.0075) == pytest.approx(-0.007)
+    assert min(v for zz, v in speeds if zz < -0.0222) == pytest.approx(-0.002)
+    with pytest.raises(ConfigError, match="contact_within_m"):
+        InsertionConfig(contact_within_m=0.0)

@@ -115,9 +115,16 @@ class InsertionConfig:
             and at 2 mm/s a Q3 tip tilted by 9° wedged at a bore's edge with 60 N) [m/s].
         contact_force_n: the reading f_z that counts as the first contact [N].
         slide_vz: downward speed limit once the command has gone ``slide_after_m`` below the
-            first-contact height (or below the start, without contact) — the pegs are then in
-            their holes and slide [m/s].
+            first-contact height (or below the start without contact, when ``contact_within_m``
+            is set) — the pegs are then in their holes and slide [m/s].
         slide_after_m: that depth of the command [m].
+        contact_within_m: where the start is known to be close above the hole plate (Table III's
+            start: 0.5 mm), the depth below the start within which the first contact is
+            expected: a first contact deeper than this came in the holes (Q2's loose pegs often
+            fall 16 mm before they rub) and the stroke's zones stay counted from the start, and
+            without any contact the slide zone begins ``slide_after_m`` below the start. ``None``
+            (the default; the strategy, whose stage 3 starts a few mm up): the zones count from
+            the first contact, wherever it comes [m].
         slide_until_m: below this depth of the command (from the first contact) the speed limit
             is ``max_vz`` again, so that the plate does not reach the hole plate's top at
             ``slide_vz`` (set from CAD: l − 4 mm); ``None`` for no such limit [m].
@@ -151,6 +158,7 @@ class InsertionConfig:
     contact_force_n: float = 1.0
     slide_vz: float = 0.015
     slide_after_m: float = 0.003
+    contact_within_m: float | None = None
     slide_until_m: float | None = None
     finish_after_m: float | None = None
     finish_vz: float = 0.002
@@ -179,6 +187,8 @@ class InsertionConfig:
         check_positive("contact_force_n", self.contact_force_n)
         check_positive("slide_vz", self.slide_vz)
         check_positive("slide_after_m", self.slide_after_m)
+        if self.contact_within_m is not None:
+            check_positive("contact_within_m", self.contact_within_m)
         if self.slide_until_m is not None:
             check_positive("slide_until_m", self.slide_until_m)
         if self.finish_after_m is not None:
@@ -415,7 +425,7 @@ class InsertionController(Controller):
             self._loaded = True
         if not self._touched and fz >= cfg.contact_force_n:
             self._touched = True
-            if -self._z_travel < cfg.slide_after_m:
+            if cfg.contact_within_m is None or -self._z_travel < cfg.contact_within_m:
                 self._z_contact = self._z_travel
             # else: the first contact came in the holes (loose pegs fall in untouched); the
             # stroke's zones keep counting from the start, so the end is slowed where it should
@@ -425,9 +435,13 @@ class InsertionController(Controller):
         finish = math.inf if cfg.finish_after_m is None else cfg.finish_after_m
         if below >= finish:
             vmin = -cfg.finish_vz  # the end of the stroke: the plates meet
-        elif cfg.slide_after_m < below < until:
+        elif cfg.slide_after_m < below < until and (
+            self._touched or cfg.contact_within_m is not None
+        ):
             vmin = -cfg.slide_vz  # well below the first contact (or the start): in the holes
-        elif not self._loaded and below <= cfg.slide_after_m:
+        elif not self._loaded and (
+            below <= cfg.slide_after_m or (not self._touched and cfg.contact_within_m is None)
+        ):
             # guarded until the press is first reached: a tilted tip that touches lightly and
             # then slides down a chamfer must not be driven into the bore's edge at max_vz
             # (measured, Q3 at −9.2°: 1.0 N at the touch, 54 N 40 ms later at 5 mm/s)

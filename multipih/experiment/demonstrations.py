@@ -145,6 +145,7 @@ def insertion_config(
         pivot_pbar_m=pivot_pbar_m(peg_set, pivot),
         slide_until_m=max(peg_set.peg_length_m - 0.004, 0.004),
         finish_after_m=max(peg_set.peg_length_m - 0.002, 0.002),
+        contact_within_m=0.003,  # the start is 0.5 mm above the plate (stage3_start)
     )
 
 
