@@ -245,7 +245,15 @@ class ThreeStageStrategy(Controller):
         self.estimate: TiltEstimate | None = None
         self.theta_hat_rad: float | None = None
         self.failure: str | None = None
-        self._stage3 = InsertionController(c.stage3, self._regressor, self._S)
+        s3 = c.stage3
+        if s3.contact_within_m is None:
+            # stage 3 starts with the lowest tip return_gap_m above the plate, up to the gap's
+            # tilt allowance (twice: the margin is on either side) lower or higher, + 1 mm: a
+            # first contact deeper than that came in the holes (loose pegs fall in untouched)
+            margin = math.radians(c.return_tilt_margin_deg)
+            within = c.return_gap_m + 2.0 * self._inner_extent_m * math.sin(margin) + 1e-3
+            s3 = replace(s3, contact_within_m=within)
+        self._stage3 = InsertionController(s3, self._regressor, self._S)
         self._t_stage = 0.0 if obs is None else obs.t_s
         self._fresh_stages_1_2()
         self._t_settle = 0.0

@@ -84,3 +84,18 @@ def test_a_refused_estimate_retries_stage1_once_then_aborts(monkeypatch) -> None
     assert "refused" in st.failure
     with pytest.raises(ConfigError, match="stage2_retries"):
         StrategyConfig(stage2_retries=-1)
+
+
+def test_stage3_knows_its_start_is_a_few_mm_up():
+    # the compensation returns the tips return_gap_m (+ a tilt allowance) over the holes: a first
+    # contact deeper than that came in the holes, so the stroke's zones must count from the start
+    s = _strategy()
+    c = s.config
+    within = s._stage3.config.contact_within_m
+    assert within is not None
+    assert c.return_gap_m + 1e-3 < within < 0.02
+    # an explicit setting is kept
+    peg_set = load_set("Q1")
+    info = scene_info(peg_set, SceneConfig(drive="wrist"))
+    cfg = StrategyConfig(stage3=InsertionConfig(method="A", contact_within_m=0.004))
+    assert ThreeStageStrategy(cfg, peg_set, info)._stage3.config.contact_within_m == 0.004

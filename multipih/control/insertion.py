@@ -122,9 +122,10 @@ class InsertionConfig:
             start: 0.5 mm), the depth below the start within which the first contact is
             expected: a first contact deeper than this came in the holes (Q2's loose pegs often
             fall 16 mm before they rub) and the stroke's zones stay counted from the start, and
-            without any contact the slide zone begins ``slide_after_m`` below the start. ``None``
-            (the default; the strategy, whose stage 3 starts a few mm up): the zones count from
-            the first contact, wherever it comes [m].
+            without any contact the pegs are taken to be in their holes (the slide zone) once the
+            command is this far below the start. ``None`` (the default): the zones count from
+            the first contact, wherever it comes, and the descent stays guarded until then. The
+            strategy sets it from its return gap [m].
         slide_until_m: below this depth of the command (from the first contact) the speed limit
             is ``max_vz`` again, so that the plate does not reach the hole plate's top at
             ``slide_vz`` (set from CAD: l − 4 mm); ``None`` for no such limit [m].
@@ -433,14 +434,16 @@ class InsertionController(Controller):
         below = self._z_contact - self._z_travel
         until = math.inf if cfg.slide_until_m is None else cfg.slide_until_m
         finish = math.inf if cfg.finish_after_m is None else cfg.finish_after_m
+        within = cfg.contact_within_m
         if below >= finish:
             vmin = -cfg.finish_vz  # the end of the stroke: the plates meet
         elif cfg.slide_after_m < below < until and (
-            self._touched or cfg.contact_within_m is not None
+            self._touched or (within is not None and -self._z_travel > within)
         ):
             vmin = -cfg.slide_vz  # well below the first contact (or the start): in the holes
         elif not self._loaded and (
-            below <= cfg.slide_after_m or (not self._touched and cfg.contact_within_m is None)
+            (self._touched and below <= cfg.slide_after_m)
+            or (not self._touched and (within is None or -self._z_travel <= within))
         ):
             # guarded until the press is first reached: a tilted tip that touches lightly and
             # then slides down a chamfer must not be driven into the bore's edge at max_vz

@@ -69,7 +69,7 @@ def make_strategy(
         press_out_until_m=base.stage3.press_out_until_m,
         press_out_imc=base.stage3.press_out_imc,
         # stage 3 starts a few mm above the holes (the compensation's return gap), not 0.5 mm
-        # as in Table III: the stroke's zones count from the first contact
+        # as in Table III: the strategy sets this from its gap
         contact_within_m=None,
     )
     cfg = replace(
