@@ -245,23 +245,30 @@ def test_entry_press_config_errors():
         InsertionConfig(press_out_imc=1)  # type: ignore[arg-type]
 
 
-def _descend(ctrl: InsertionController, fz_of_step, n: int) -> list[float]:
-    """Step n times with f_z given per step; return the commanded z speeds [m/s]."""
+def _descend(
+    cfg: InsertionConfig, fz_at, steps: int, z_end: float = -math.inf
+) -> list[tuple[float, float]]:
+    """Step (at most ``steps`` times, until the commanded z reaches ``z_end``) with the reading
+    f_z = fz_at(step, z); return (commanded z [m], its speed [m/s]) per step."""
+    ctrl = InsertionController(cfg, None, None)
     ctrl.reset(_obs_fx(0.0, 0.0))
-    vz = []
-    for i in range(n):
-        d = ctrl.step(_obs_fx(0.0, fz_of_step(i), 0.002 * (i + 1))).delta_pbar
-        vz.append(d[2] / 0.002)
-    return vz
+    z, out = 0.0, []
+    for i in range(steps):
+        if z <= z_end:
+            break
+        d = ctrl.step(_obs_fx(0.0, fz_at(i, z), 0.002 * (i + 1))).delta_pbar
+        z += d[2]
+        out.append((z, d[2] / 0.002))
+    return out
 
 
 def test_guarded_until_the_press_is_first_reached():
     cfg = InsertionConfig(method="A", approach_vz=0.001, max_vz=0.005)
     # a light touch (1.5 N, above the contact threshold, below the 5 N press) stays guarded
-    vz = _descend(InsertionController(cfg, None, None), lambda i: 1.5, 200)
+    vz = [v for _, v in _descend(cfg, lambda i, z: 1.5, 200)]
     assert min(vz) == pytest.approx(-0.001)
     # once 5 N was read, a loss of contact may be followed at max_vz
-    vz = _descend(InsertionController(cfg, None, None), lambda i: 6.0 if i < 5 else 0.0, 200)
+    vz = [v for _, v in _descend(cfg, lambda i, z: 6.0 if i < 5 else 0.0, 200)]
     assert min(vz) == pytest.approx(-0.005)
 
 
@@ -275,16 +282,9 @@ def test_first_contact_in_the_holes_keeps_the_zones_counted_from_the_start():
         finish_after_m=0.018,
         contact_within_m=0.003,
     )
-    ctrl = InsertionController(cfg, None, None)
-    ctrl.reset(_obs_fx(0.0, 0.0))
-    z, i, speeds = 0.0, 0, []
-    while z > -0.019 and i < 20_000:
-        fz = 1.5 if z < -0.010 else 0.0  # contact only deep in the holes: the PD asks 7 mm/s
-        d = ctrl.step(_obs_fx(0.0, fz, 0.002 * (i + 1))).delta_pbar
-        z += d[2]
-        speeds.append((z, d[2] / 0.002))
-        i += 1
-    assert z <= -0.019  # the loop ran to the end of the stroke
+    # contact only deep in the holes: the PD asks 7 mm/s
+    speeds = _descend(cfg, lambda i, z: 1.5 if z < -0.010 else 0.0, 20_000, z_end=-0.019)
+    assert speeds[-1][0] <= -0.019  # the loop ran to the end of the stroke
     # still the slide zone just after the rubbing starts (the bug: back to 5 mm/s there) ...
     assert min(v for zz, v in speeds if -0.015 < zz < -0.011) == pytest.approx(-0.007)
     # ... then max_vz below slide_until_m and finish_vz below finish_after_m, from the start
@@ -305,18 +305,15 @@ def test_without_contact_within_the_zones_count_from_the_first_contact():
     cfg = InsertionConfig(
         method="A", slide_after_m=0.003, slide_until_m=0.016, finish_after_m=0.018
     )
-    ctrl = InsertionController(cfg, None, None)
-    ctrl.reset(_obs_fx(0.0, 0.0))
-    z, i, speeds, hit = 0.0, 0, [], None
-    while z > -0.023 and i < 40_000:
-        if hit is None and z <= -0.004:
-            hit = i  # the tips land 4 mm below the start: 6 N for three periods, then rubbing
-        fz = 0.0 if hit is None else (6.0 if i < hit + 3 else 1.5)
-        d = ctrl.step(_obs_fx(0.0, fz, 0.002 * (i + 1))).delta_pbar
-        z += d[2]
-        speeds.append((z, d[2] / 0.002))
-        i += 1
-    assert z <= -0.023
+    hit: list[int] = []
+
+    def fz_at(i: int, z: float) -> float:
+        if not hit and z <= -0.004:
+            hit.append(i)  # the tips land 4 mm below the start: 6 N for three periods, then rub
+        return 0.0 if not hit else (6.0 if i < hit[0] + 3 else 1.5)
+
+    speeds = _descend(cfg, fz_at, 40_000, z_end=-0.023)
+    assert speeds[-1][0] <= -0.023
     assert min(v for zz, v in speeds if zz > -0.0039) == pytest.approx(-0.001)  # guarded
     assert min(v for zz, v in speeds if -0.019 < zz < -0.0075) == pytest.approx(-0.007)
     assert min(v for zz, v in speeds if zz < -0.0222) == pytest.approx(-0.002)

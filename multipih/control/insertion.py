@@ -435,15 +435,14 @@ class InsertionController(Controller):
         until = math.inf if cfg.slide_until_m is None else cfg.slide_until_m
         finish = math.inf if cfg.finish_after_m is None else cfg.finish_after_m
         within = cfg.contact_within_m
+        # untouched, past where the plate's top must be: the pegs fell into their holes
+        fell_in = not self._touched and within is not None and -self._z_travel > within
         if below >= finish:
             vmin = -cfg.finish_vz  # the end of the stroke: the plates meet
-        elif cfg.slide_after_m < below < until and (
-            self._touched or (within is not None and -self._z_travel > within)
-        ):
+        elif cfg.slide_after_m < below < until and (self._touched or fell_in):
             vmin = -cfg.slide_vz  # well below the first contact (or the start): in the holes
         elif not self._loaded and (
-            (self._touched and below <= cfg.slide_after_m)
-            or (not self._touched and (within is None or -self._z_travel <= within))
+            (self._touched and below <= cfg.slide_after_m) or not (self._touched or fell_in)
         ):
             # guarded until the press is first reached: a tilted tip that touches lightly and
             # then slides down a chamfer must not be driven into the bore's edge at max_vz

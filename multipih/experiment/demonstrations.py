@@ -104,6 +104,7 @@ __all__ = [
     "save_demos",
     "stage3_start",
     "true_tilt_rad",
+    "used_demos",
 ]
 
 DEMO_FORMAT_TAG = "multipih.demos"
@@ -588,12 +589,16 @@ def concat_demos(first: DemoSet, *more: DemoSet) -> DemoSet:
     )
 
 
-def fit_mask(demos: DemoSet) -> np.ndarray:
-    """The recorded steps a skill is fitted on: every step of the teacher's successful
-    demonstrations (a failed one is discarded, as a person's would be) and of every correction
-    the simulator did not stop for force (a correction that stalled until the time limit is
-    where the labels are needed most)."""
-    per_demo = np.where(
+def used_demos(demos: DemoSet) -> np.ndarray:
+    """Per demonstration, whether a skill is fitted on it: the teacher's successful ones (a
+    failed one is discarded, as a person's would be) and every correction the simulator did not
+    stop for force (a correction that stalled until the time limit is where the labels are
+    needed most)."""
+    return np.where(
         demos.driver == "teacher", demos.success, demos.outcome != "force_limit"
     ).astype(bool)
-    return per_demo[demos.demo]
+
+
+def fit_mask(demos: DemoSet) -> np.ndarray:
+    """The recorded steps a skill is fitted on: those of :func:`used_demos`."""
+    return used_demos(demos)[demos.demo]

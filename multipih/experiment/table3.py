@@ -44,6 +44,7 @@ from multipih.experiment.demonstrations import (
     record_demos,
     save_demos,
     stage3_start,
+    used_demos,
 )
 from multipih.experiment.runner import run_trials
 from multipih.geometry import PegHoleSet, load_set
@@ -200,9 +201,10 @@ def fit_set(
 def _write_table2(path: Path, set_name: str, fit: Any, groups: Any, n: int, demos: Any) -> None:
     m = fit.model
     teacher = demos.driver == "teacher"
+    used = used_demos(demos)
     n_teacher = int(teacher.sum())
-    n_teacher_ok = int((teacher & demos.success).sum())
-    n_corr_used = int((~teacher & (demos.outcome != "force_limit")).sum())
+    n_teacher_ok = int((teacher & used).sum())
+    n_corr_used = int((~teacher & used).sum())
     lines = [
         f"# GMM of set {set_name} (the form of the paper's Table II)",
         "",
