@@ -13,7 +13,7 @@ from multipih.control.contact_adjustment import (
     Phase,
     pivot_increment,
 )
-from multipih.exceptions import ConfigError
+from multipih.exceptions import ConfigError, SpecError
 from multipih.experiment.stage1 import (
     Stage1Criteria,
     Stage1Ranges,
@@ -76,7 +76,8 @@ def test_controller_converges_from_a_one_peg_contact(tiny_sim: Sim, tiny_set: Pe
     assert chk.ok, chk
     assert abs(chk.angle_x_deg) < 0.3 and abs(chk.angle_z_deg) < 0.3
     assert chk.lateral_mm < 0.1
-    assert [p for _, p in ctl.phase_log][:2] == ["seat", "align"]
+    phases = [p for _, p in ctl.phase_log]
+    assert phases[0] == "seat" and "align" in phases, phases
 
 
 def test_pivot_increment_keeps_the_pivot_where_it_is_told() -> None:
@@ -256,3 +257,163 @@ def test_probe_admittance_keeps_the_discrete_update_stable() -> None:
         ContactAdjustmentConfig(decl_filter_tau_s=-0.1)
     with pytest.raises(ConfigError, match="probe_max_drift_rad"):
         ContactAdjustmentConfig(probe_max_drift_rad=-1.0)
+
+
+def _run_integrated(ctl: ContactAdjustmentController, reading, t_end: float) -> np.ndarray:
+    """Like :func:`_run_synthetic`, but the reading also sees the commanded motion so far (the
+    sum of the increments, small-angle); returns that sum."""
+    dt = ctl.config.dt_s
+    T = np.eye(4)
+    x = np.zeros(6)
+    for k in range(round(t_end / dt)):
+        obs = Observation(
+            t_s=k * dt,
+            wrench_pbar=np.asarray(reading(ctl, x), dtype=float),
+            T_world_flange=T,
+            T_world_pbar=T,
+            q=np.zeros(6),
+            qd=np.zeros(6),
+        )
+        x = x + ctl.step(obs).delta_pbar
+        if ctl.reached:
+            break
+    return x
+
+
+def test_push_grows_while_a_small_residual_persists_and_decays_against_a_stiff_contact() -> None:
+    """A roll residual of 3 mN·m that does not go away (a plate creeping against friction)
+    builds the push to its bound; once a stiff contact holds the roll, the push falls back,
+    the probe starts and the state is declared."""
+    cfg = ContactAdjustmentConfig(push_tau_s=0.25)
+    ctl = ContactAdjustmentController(cfg, np.eye(4))
+    t_stiff = 6.0
+    k_rot = 50.0  # N·m/rad
+    x_at: dict[str, np.ndarray] = {}
+    pushes: list[float] = []
+
+    def reading(c: ContactAdjustmentController, x: np.ndarray) -> np.ndarray:
+        w = c.wrench_wanted if c.phase is not Phase.APPROACH else _pressed(c)
+        t = len(pushes) * cfg.dt_s
+        pushes.append(float(c.push[3]))
+        if c.phase is Phase.ALIGN and t < t_stiff:
+            w = w.copy()
+            w[3] += 0.003
+            x_at["creep"] = x.copy()
+        elif t >= t_stiff:
+            # the contact supplies the press and the probe offsets and resists further roll
+            w = c.wrench_wanted.copy()
+            w[3] -= k_rot * (x[3] - x_at["creep"][3])
+        return w
+
+    _run_integrated(ctl, reading, 20.0)
+    before = pushes[: round(t_stiff / cfg.dt_s)]
+    assert max(before) == pytest.approx(cfg.push_max_nm), "the push should reach its bound"
+    assert ctl.reached, ctl.phase_log
+    t_probe = [t for t, p in ctl.phase_log if p == "probe"][0]
+    assert t_probe > t_stiff
+    assert abs(pushes[round(t_probe / cfg.dt_s)]) <= cfg.push_quiet * cfg.push_max_nm + 1e-12
+
+
+def test_push_is_bounded_per_axis_and_off_at_zero_tau() -> None:
+    cfg = ContactAdjustmentConfig(push_tau_s=0.0)
+    ctl = ContactAdjustmentController(cfg, np.eye(4))
+
+    def reading(c: ContactAdjustmentController, x: np.ndarray) -> np.ndarray:
+        w = c.wrench_wanted.copy() if c.phase is not Phase.APPROACH else _pressed(c)
+        if c.phase is Phase.ALIGN:
+            w[1] += 0.5
+        return w
+
+    _run_integrated(ctl, reading, 4.0)
+    assert np.all(ctl.push == 0.0)
+    ctl = ContactAdjustmentController(ContactAdjustmentConfig(push_tau_s=0.1), np.eye(4))
+    _run_integrated(ctl, reading, 4.0)
+    assert ctl.push[1] == pytest.approx(ctl.config.push_max_n)
+    assert ctl.push[[2, 4]].tolist() == [0.0, 0.0]  # no push on the press and the tilt
+    assert abs(ctl.push[0]) < 0.05  # the scripted reading lags the outward ramp by a period
+    with pytest.raises(ConfigError, match="push_tau_s"):
+        ContactAdjustmentConfig(push_tau_s=-1.0)
+
+
+def test_yaw_probe_has_its_own_amplitude() -> None:
+    cfg = ContactAdjustmentConfig(probe_moment_yaw_nm=0.008)
+    ctl = ContactAdjustmentController(cfg, np.eye(4))
+    seen = {3: 0.0, 5: 0.0}
+
+    def reading(c: ContactAdjustmentController, x: np.ndarray) -> np.ndarray:
+        if c.phase is Phase.PROBE:
+            off = c.wrench_wanted - _pressed(c)
+            for i in seen:
+                seen[i] = max(seen[i], abs(float(off[i])))
+        return c.wrench_wanted if c.phase is not Phase.APPROACH else _pressed(c)
+
+    _run_integrated(ctl, reading, 12.0)
+    assert ctl.reached
+    assert seen[3] == pytest.approx(cfg.probe_moment_nm)
+    assert seen[5] == pytest.approx(0.008)
+    same = ContactAdjustmentConfig(probe_moment_yaw_nm=None)
+    assert same.probe_moment_yaw_nm == same.probe_moment_nm
+
+
+def test_reaim_lifts_and_moves_across_by_the_offset_the_seat_roll_predicts() -> None:
+    """The seat rolls the plate by ω about the pivot c (the nominal hole frame, 40 mm below
+    {p̄}); the tips are then ω × c aside of the nominal holes. The controller lifts, moves
+    across by exactly that (across the hole axis), approaches again and seats once more."""
+    cfg = ContactAdjustmentConfig(reaim_min_m=2e-4)
+    T_world_h = make_T(np.eye(3), np.array([0.0, 0.0, -0.04]))
+    ctl = ContactAdjustmentController(cfg, T_world_h)
+    omega: dict[str, np.ndarray] = {}
+    moved = np.zeros(6)
+    state = {"t": 0.0}
+
+    def reading(c: ContactAdjustmentController, x: np.ndarray) -> np.ndarray:
+        nonlocal moved
+        state["t"] += cfg.dt_s
+        if c.phase is Phase.LIFT:
+            moved = x - omega["x_end"]
+            return np.zeros(6)
+        w = c.wrench_wanted.copy() if c.phase is not Phase.APPROACH else _pressed(c)
+        if c.phase is Phase.SEAT and not c.reaimed:
+            if state["t"] < 1.0:
+                w[3] += 0.03  # one peg loaded: the seat rolls
+            omega["x_end"] = x.copy()
+        return w
+
+    _run_integrated(ctl, reading, 8.0)
+    phases = [p for _, p in ctl.phase_log]
+    assert phases[:5] == ["seat", "lift", "approach", "seat", "align"], phases
+    assert phases.count("lift") == 1
+    w_roll = omega["x_end"][3]
+    assert w_roll > 5e-3
+    expected = np.cross([w_roll, 0.0, 0.0], [0.0, 0.0, -0.04])
+    assert ctl.reaim_shift_pbar_m == pytest.approx(expected, abs=2e-6)
+    lift = cfg.lift_clear_m  # the scripted pose never descends
+    assert moved[:3] == pytest.approx(expected + np.array([0.0, 0.0, lift]), abs=2e-5)
+    assert np.allclose(moved[3:], 0.0)
+
+
+def test_peg_plate_height_in_the_constrained_state() -> None:
+    """The shipped sets clear the hole plate over the tilt range stage 2 supports; Q2 with its
+    first peg plate (42 mm) met it from ~55°: the constrained state did not exist there."""
+    import dataclasses
+
+    from multipih.experiment.stage1 import check_tilt_range
+    from multipih.geometry import load_set
+    from multipih.geometry.derived import peg_plate_height_m, peg_plate_overhang_m
+
+    for name in ("Q1", "Q2", "Q3"):
+        s = load_set(name)
+        h = [peg_plate_height_m(s, math.radians(t)) for t in np.linspace(20.0, 60.0, 41)]
+        assert min(h) > 2e-3, (name, min(h))
+    q2 = load_set("Q2")
+    old = dataclasses.replace(q2, peg_plate_radius_mm=42.0)
+    assert peg_plate_height_m(old, math.radians(58.0)) < 0.0
+    with pytest.raises(ConfigError, match="tilt_deg"):
+        check_tilt_range(old, Stage1Ranges())
+    # by hand at 60°: l cos θ − (d − r) sin θ − 2 (R − r cos θ) cos θ / sin θ
+    th = math.radians(60.0)
+    d, r, R, l = peg_plate_overhang_m(q2), q2.peg_radius_m, q2.hole_radius_m, q2.peg_length_m
+    by_hand = l * 0.5 - (d - r) * math.sin(th) - 2 * (R - r * 0.5) * 0.5 / math.sin(th)
+    assert peg_plate_height_m(q2, th) == pytest.approx(by_hand)
+    with pytest.raises(SpecError, match="tilt_rad"):
+        peg_plate_height_m(q2, 0.0)

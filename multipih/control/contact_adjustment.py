@@ -60,6 +60,7 @@ class Phase(enum.Enum):
     ALIGN = "align"  # outward press ramped in; nulling f_y, m_x and m_z
     PROBE = "probe"  # probing each out-of-plane axis with a small wrench offset
     REACHED = "reached"  # declared; holding the press
+    LIFT = "lift"  # up out of the holes and across by the seat's predicted tip offset
 
 
 #: out-of-plane axes probed, in order: rotation about X_p̄, about Z_p̄, translation along Y_p̄
@@ -112,7 +113,12 @@ class ContactAdjustmentConfig:
         tol_turn_rad: the commanded out-of-plane rotation over the last ``hold_s`` below
             this [rad].
         hold_s: the residual and steadiness tests must hold this long before probing [s].
-        probe_moment_nm: moment offset of the rotation probes [N·m].
+        probe_moment_nm: moment offset of the roll probe (about X_p̄) [N·m].
+        probe_moment_yaw_nm: moment offset of the yaw probe (about Z_p̄) [N·m]; ``None`` =
+            ``probe_moment_nm``. In the constrained state the yaw turns one tip inward, off its
+            outward rim, against the outward press alone at large θ (the inward rim's normal
+            is nearly vertical there): keep it well below ``press_out_n`` × the hull pegs'
+            spacing / 2 (docs/stage1.md).
         probe_force_n: force offset of the translation probe [N].
         probe_s: duration of each probe half (+ then −) [s].
         probe_settle_s: pause after each axis's probe [s].
@@ -125,12 +131,33 @@ class ContactAdjustmentConfig:
         decl_filter_tau_s: time constant of the slower low-pass the declaration's residual
             test uses (align and probe phases) [s]; 0 = the phase tests' ``filter_tau_s``.
             It averages out the small contact chatter of the stiff constrained state.
+        push_tau_s: integral time of the align phase's push on the out-of-plane residuals
+            (f_y, m_c,x, m_c,z) [s]; 0 = off. A friction-held error creeps with a small
+            residual of constant sign (the restoring force barely above friction, or a tip
+            sliding on the top face towards its hole); the integral adds to it until the plate
+            slides. Against a stiff contact it decays: the robot's push there equals −integral,
+            so the integral sees −itself (docs/stage1.md, "The push").
+        push_max_n: the push's bound along Y_p̄ [N].
+        push_max_x_n: the push's bound along X_p̄, on the error of the outward press (a plate
+            creeping outward on friction towards the outward rims) [N]; 0 = no push along X.
+            Zeroed for good when the plate climbs (``climb_tol_m``).
+        push_max_nm: the push's bound on each rotation [N·m].
+        push_quiet: the probe starts only when the push is below this fraction of its bound
+            on every axis (a plate still creeping keeps its push up).
+        reaim_min_m: after the first seat phase, when the tips' lateral offset predicted from
+            the roll the seat made exceeds this, lift the plate clear, move it across by that
+            offset and approach again [m]; 0 = never. A grasp roll error e about X_p turns
+            the tips about the roots, l·e aside of where the robot expects them (3.5 mm for
+            5° and l = 40 mm, more than a Q3 peg's radius with a 2 mm hole offset on top);
+            levelling them about the pivot c turns them back but leaves them there. The seat
+            measured the roll (its commanded turn ω), so the offset is known: ω × c.
+        lift_clear_m: the lift goes this far above the deepest point of the seat [m].
         dt_s: control period [s].
     """
 
     approach_speed_m_s: float = 0.002
     contact_force_n: float = 1.0
-    press_out_n: float = 2.0
+    press_out_n: float = 1.0
     press_down_n: float = 5.0
     mass_lin_kg: float = 3.0
     damping_lin_ns_m: float = 1500.0
@@ -157,6 +184,7 @@ class ContactAdjustmentConfig:
     tol_turn_rad: float = 0.002
     hold_s: float = 0.3
     probe_moment_nm: float = 0.02
+    probe_moment_yaw_nm: float | None = 0.008
     probe_force_n: float = 0.2
     probe_s: float = 0.4
     probe_settle_s: float = 0.2
@@ -164,6 +192,13 @@ class ContactAdjustmentConfig:
     probe_max_drift_rad: float = 0.0
     probe_max_drift_m: float = 0.0
     decl_filter_tau_s: float = 0.2
+    push_tau_s: float = 0.25
+    push_max_n: float = 1.0
+    push_max_x_n: float = 1.0
+    push_max_nm: float = 0.04
+    push_quiet: float = 0.125
+    reaim_min_m: float = 0.001
+    lift_clear_m: float = 0.002
     dt_s: float = 0.002
 
     def __post_init__(self) -> None:
@@ -194,6 +229,7 @@ class ContactAdjustmentConfig:
             "press_ramp_s",
             "press_rate_n_s",
             "climb_tol_m",
+            "lift_clear_m",
             "tol_force_y_n",
             "tol_moment_nm",
             "tol_press_n",
@@ -212,8 +248,16 @@ class ContactAdjustmentConfig:
             "probe_max_drift_rad",
             "probe_max_drift_m",
             "decl_filter_tau_s",
+            "push_tau_s",
+            "push_max_n",
+            "push_max_x_n",
+            "push_max_nm",
+            "push_quiet",
+            "reaim_min_m",
         ):
             object.__setattr__(self, name, check_nonneg(name, getattr(self, name)))
+        yaw = self.probe_moment_nm if self.probe_moment_yaw_nm is None else self.probe_moment_yaw_nm
+        object.__setattr__(self, "probe_moment_yaw_nm", check_nonneg("probe_moment_yaw_nm", yaw))
         if self.pivot not in PIVOTS:
             raise ConfigError(f"pivot: expected one of {list(PIVOTS)}, got {self.pivot!r}")
         if self.approach_speed_m_s * self.dt_s > 0.002:
@@ -333,6 +377,22 @@ class ContactAdjustmentController(Controller):
         self.probe_drift = np.full(3, np.nan)
         self._probe_x0 = np.zeros(6)
         self._probe_axis = 0
+        self._push = np.zeros(6)
+        c = self.config
+        self._push_max = np.array(
+            [c.push_max_x_n, c.push_max_n, 0.0, c.push_max_nm, 0.0, c.push_max_nm]
+        )
+        self.reaimed = False
+        self.reaim_shift_pbar_m = np.zeros(3)
+        self._legs: list[np.ndarray] = []
+        self._z_contact = 0.0
+        self._z_seat_min = math.inf
+        self._up_pbar = self.T_world_h[:3, 2].copy()
+
+    @property
+    def push(self) -> np.ndarray:
+        """The align phase's integral push now (f_y, m_x, m_z; 0 elsewhere) [N, N·m]."""
+        return self._push.copy()
 
     @property
     def reached(self) -> bool:
@@ -378,11 +438,13 @@ class ContactAdjustmentController(Controller):
         cfg = self.config
         w = np.asarray(obs.wrench_pbar, dtype=float)
         t = obs.t_s
+        self._up_pbar = obs.T_world_pbar[:3, :3].T @ self.T_world_h[:3, 2]
+        if self.phase is Phase.LIFT:
+            return self._lift_step(obs)
         if self.phase is Phase.APPROACH:
             if float(np.linalg.norm(w[:3])) < cfg.contact_force_n:
-                down_pbar = -(obs.T_world_pbar[:3, :3].T @ self.T_world_h[:3, 2])
                 v = np.zeros(6)
-                v[:3] = cfg.approach_speed_m_s * down_pbar
+                v[:3] = -cfg.approach_speed_m_s * self._up_pbar
                 self._v = v
                 return PoseIncrement(v * cfg.dt_s)
             self._start_seat(obs)
@@ -392,6 +454,7 @@ class ContactAdjustmentController(Controller):
         wdes = self._wdes.copy()
         wa = wc.copy()
         if self.phase is Phase.SEAT:
+            self._z_seat_min = min(self._z_seat_min, self._pivot_height(obs))
             wdes[0] = 0.0
             wa[5] = wdes[5]  # yaw held: with one peg loaded m_z is friction, not yaw error
         else:
@@ -399,6 +462,8 @@ class ContactAdjustmentController(Controller):
             wdes[0] = -self._press_out
             if self.phase is Phase.PROBE:
                 wdes += self._probe_offset(t)
+            elif self.phase is Phase.ALIGN:
+                wa += self._update_push(wa, wdes)
         self._wdes_now = wdes
         wa[4] = wdes[4]  # hold the rotation about Y_p̄ (θ is stage 2's)
         self._adm.set_wrench_des(wdes)
@@ -411,28 +476,46 @@ class ContactAdjustmentController(Controller):
 
     # -- phases -------------------------------------------------------------------------------
 
+    def _pivot_height(self, obs: Observation) -> float:
+        """The pivot's height above the nominal top face, along the hole axis [m]."""
+        p_world = obs.T_world_pbar[:3, :3] @ self._pivot_pbar + obs.T_world_pbar[:3, 3]
+        return float((p_world - self.T_world_h[:3, 3]) @ self.T_world_h[:3, 2])
+
     def _update_press(self, obs: Observation) -> None:
         """Grow the outward press; halve and freeze it when the plate climbs."""
         cfg = self.config
-        p_world = obs.T_world_pbar[:3, :3] @ self._pivot_pbar + obs.T_world_pbar[:3, 3]
-        z = float((p_world - self.T_world_h[:3, 3]) @ self.T_world_h[:3, 2])
+        z = self._pivot_height(obs)
         self._z_min = min(self._z_min, z)
         if not self._press_frozen and z - self._z_min > cfg.climb_tol_m:
             self._press_out *= 0.5
             self._press_frozen = True
             self.climbed = True
+            self._push_max[0] = 0.0
+            self._push[0] = 0.0
         if not self._press_frozen:
             self._press_out = min(cfg.press_out_n, self._press_out + cfg.press_rate_n_s * cfg.dt_s)
+
+    def _update_push(self, wa: np.ndarray, wdes: np.ndarray) -> np.ndarray:
+        """Integrate the out-of-plane residuals into the push (bounded); returns it."""
+        cfg = self.config
+        if cfg.push_tau_s <= 0.0:
+            return self._push
+        p = self._push + (wa - wdes) * (cfg.dt_s / cfg.push_tau_s)
+        self._push = np.clip(p, -self._push_max, self._push_max)
+        return self._push
 
     def _start_seat(self, obs: Observation) -> None:
         self.phase = Phase.SEAT
         self.phase_log.append((obs.t_s, Phase.SEAT.value))
-        self.t_contact_s = obs.t_s
+        if self.t_contact_s is None:
+            self.t_contact_s = obs.t_s
         self._t_phase = obs.t_s
         if self.config.pivot == "hole":
             self._pivot_pbar = (inv_T(obs.T_world_pbar) @ self.T_world_h[:, 3])[:3]
         else:
             self._pivot_pbar = np.zeros(3)
+        self._z_contact = self._pivot_height(obs)
+        self._z_seat_min = self._z_contact
         self._w_filt = self._about_pivot(np.asarray(obs.wrench_pbar, dtype=float))
         self._w_decl = self._w_filt.copy()
         self._adm.reset()
@@ -492,7 +575,7 @@ class ContactAdjustmentController(Controller):
         if k >= len(PROBE_AXES):
             return out
         axis = PROBE_AXES[k]
-        amp = cfg.probe_force_n if axis < 3 else cfg.probe_moment_nm
+        amp = self._probe_amplitude(k)
         if r < cfg.probe_s:
             out[axis] = amp
         elif r < 2.0 * cfg.probe_s:
@@ -509,6 +592,8 @@ class ContactAdjustmentController(Controller):
         cfg = self.config
         if self.phase is Phase.SEAT:
             if self._held(self._residuals_ok(seat=True), t, cfg.seat_hold_s):
+                if self._start_lift():
+                    return
                 self._adm_align.reset()
                 self._adm_align.set_velocity(self._adm_seat.v)
                 self._adm = self._adm_align
@@ -523,10 +608,52 @@ class ContactAdjustmentController(Controller):
             ):
                 return
             steady = self._steady(t)
-            if self._held(self._residuals_ok(seat=False), t, cfg.hold_s) and steady:
+            quiet = bool(np.all(np.abs(self._push) <= cfg.push_quiet * self._push_max))
+            if self._held(self._residuals_ok(seat=False) and quiet, t, cfg.hold_s) and steady:
                 self._start_probe(t)
         elif self.phase is Phase.PROBE:
             self._probe_update(t)
+
+    # -- re-aiming ----------------------------------------------------------------------------
+
+    def _start_lift(self) -> bool:
+        """After the first seat: lift and move across by the predicted tip offset if it is
+        large (``reaim_min_m``); returns whether the lift started."""
+        cfg = self.config
+        if cfg.reaim_min_m <= 0.0 or self.reaimed:
+            return False
+        self.reaimed = True  # once per episode, whatever the outcome
+        shift = np.cross(self._adm_seat.x[3:], self._pivot_pbar)
+        up = self._up_pbar
+        shift = shift - float(shift @ up) * up  # across the hole axis only
+        if float(np.linalg.norm(shift)) < cfg.reaim_min_m:
+            return False
+        self.reaim_shift_pbar_m = shift
+        lift = max(0.0, self._z_contact - self._z_seat_min) + cfg.lift_clear_m
+        self._legs = [up * lift, shift]
+        self.phase = Phase.LIFT
+        self._v = np.zeros(6)
+        return True
+
+    def _lift_step(self, obs: Observation) -> PoseIncrement:
+        """Follow the legs at max_speed_m_s (pure translation in {p̄}), then approach again."""
+        cfg = self.config
+        step = cfg.max_speed_m_s * cfg.dt_s
+        while self._legs and float(np.linalg.norm(self._legs[0])) < 1e-9:
+            self._legs.pop(0)
+        if not self._legs:
+            self.phase = Phase.APPROACH
+            self.phase_log.append((obs.t_s, Phase.APPROACH.value))
+            self._adm = self._adm_seat
+            self._adm_seat.reset()
+            self._ok_since = None
+            return PoseIncrement(np.zeros(6))
+        leg = self._legs[0]
+        n = float(np.linalg.norm(leg))
+        d = leg if n <= step else leg * (step / n)
+        self._legs[0] = leg - d
+        self._v = np.concatenate([d / cfg.dt_s, np.zeros(3)])
+        return PoseIncrement(np.concatenate([d, np.zeros(3)]))
 
     def _switch(self, adm: AdmittanceController) -> None:
         """Run ``adm`` from now on, starting at the current commanded velocity."""
@@ -545,12 +672,21 @@ class ContactAdjustmentController(Controller):
         self._probe_x0 = self._adm.x.copy()
         self._probe_axis = 0
 
+    def _probe_amplitude(self, k: int) -> float:
+        """The probe offset on axis PROBE_AXES[k] [N or N·m]."""
+        cfg = self.config
+        axis = PROBE_AXES[k]
+        if axis < 3:
+            return cfg.probe_force_n
+        if axis == 5:
+            return float(cfg.probe_moment_yaw_nm)  # type: ignore[arg-type]
+        return cfg.probe_moment_nm
+
     def _free_motion(self, k: int) -> float:
         """What the probe offset on axis PROBE_AXES[k] would move in free space in probe_s."""
         cfg = self.config
-        if PROBE_AXES[k] < 3:
-            return cfg.probe_s * cfg.probe_force_n / cfg.damping_lin_ns_m
-        return cfg.probe_s * cfg.probe_moment_nm / cfg.damping_rot_probe_nms_rad
+        d = cfg.damping_lin_ns_m if PROBE_AXES[k] < 3 else cfg.damping_rot_probe_nms_rad
+        return cfg.probe_s * self._probe_amplitude(k) / d
 
     def _probe_update(self, t: float) -> None:
         cfg = self.config

@@ -43,6 +43,7 @@ from multipih.control.contact_adjustment import (
 from multipih.exceptions import ConfigError
 from multipih.experiment.runner import run_trials
 from multipih.geometry import PegHoleSet, equivalent_plane, load_set
+from multipih.geometry.derived import peg_plate_height_m
 from multipih.geometry.transforms import inv_T, rotx, roty, rotz
 from multipih.model import SceneConfig
 from multipih.sim import GroundTruth, InitialDeviation, SensorConfig, Sim, SimConfig
@@ -375,6 +376,23 @@ def stage1_trial(spec: dict[str, Any]) -> dict[str, Any]:
 # -- the protocol ------------------------------------------------------------------------------
 
 
+def check_tilt_range(peg_set: PegHoleSet, ranges: Stage1Ranges, margin_m: float = 1e-3) -> None:
+    """Refuse a tilt range in which the peg plate would meet the hole plate before the pegs
+    reach the constrained state (:func:`multipih.geometry.derived.peg_plate_height_m`)."""
+    lo, hi = ranges.tilt_deg
+    for th in np.linspace(lo, hi, 41):
+        if th <= 0.0:
+            continue
+        h = peg_plate_height_m(peg_set, math.radians(float(th)))
+        if h < margin_m:
+            raise ConfigError(
+                f"tilt_deg: expected a range in which set {peg_set.name!r} clears the hole plate "
+                f"by >= {margin_m * 1e3:g} mm in the constrained state; at {th:.1f} deg its peg "
+                f"plate is {h * 1e3:.2f} mm above the top face (smaller tilts, or a smaller "
+                f"peg_plate_radius_mm), got {ranges.tilt_deg}"
+            )
+
+
 def draw_specs(
     set_name: str,
     n_trials: int,
@@ -390,6 +408,7 @@ def draw_specs(
     """Trial specs with initial conditions drawn uniformly from ``ranges``."""
     if n_trials < 1:
         raise ConfigError(f"n_trials: expected >= 1, got {n_trials}")
+    check_tilt_range(load_set(set_name), ranges)
     rng = np.random.default_rng(seed)
     specs = []
     for i in range(n_trials):

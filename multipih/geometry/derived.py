@@ -9,10 +9,12 @@ frame mirrors it: {hb} at the hole plate's top-face centre, {h} at the hull pair
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
 
+from multipih.exceptions import SpecError
 from multipih.geometry.spec import PegHoleSet
 
 
@@ -146,3 +148,28 @@ def _two_peg_frame(xy: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     e = (xy[1] - xy[0]) / np.linalg.norm(xy[1] - xy[0])
     n = np.array([e[1], -e[0]])
     return mid, n, e
+
+
+def peg_plate_overhang_m(spec: PegHoleSet) -> float:
+    """How far the peg plate reaches outward past the hull pair's line (along X_p) [m]."""
+    ep = equivalent_plane(spec)
+    centre_to_line = float(ep.origin_b_m[:2] @ ep.R_b_p[:2, 0])
+    return spec.peg_plate_radius_mm / 1000.0 - centre_to_line
+
+
+def peg_plate_height_m(spec: PegHoleSet, tilt_rad: float) -> float:
+    """Height of the peg plate's lowest point above the hole plate's top face in the ideal
+    constrained state at grasp tilt θ [m] (negative: the plates meet before the pegs get there).
+
+    In the tilt plane the hull tips seat with their outward-low rim point
+    δ = 2 (R − r cos θ) cos θ / sin θ below the top face (the side on the outward rim corner,
+    the high tip edge on the inward wall), and the plate's bottom edge, d past the hull line,
+    sits l cos θ − (d − r) sin θ above that point (docs/sets.md).
+    """
+    th = float(tilt_rad)
+    if not 0.0 < th < math.pi / 2:
+        raise SpecError(f"tilt_rad: expected a value in (0, pi/2), got {tilt_rad!r}")
+    r, R, l = spec.peg_radius_m, spec.hole_radius_m, spec.peg_length_m
+    d = peg_plate_overhang_m(spec)
+    depth = 2.0 * (R - r * math.cos(th)) * math.cos(th) / math.sin(th)
+    return l * math.cos(th) - (d - r) * math.sin(th) - depth
