@@ -309,7 +309,7 @@ def test_push_grows_while_a_small_residual_persists_and_decays_against_a_stiff_c
     before = pushes[: round(t_stiff / cfg.dt_s)]
     assert max(before) == pytest.approx(cfg.push_max_nm), "the push should reach its bound"
     assert ctl.reached, ctl.phase_log
-    t_probe = [t for t, p in ctl.phase_log if p == "probe"][0]
+    t_probe = next(t for t, p in ctl.phase_log if p == "probe")
     assert t_probe > t_stiff
     assert abs(pushes[round(t_probe / cfg.dt_s)]) <= cfg.push_quiet * cfg.push_max_nm + 1e-12
 
