@@ -176,7 +176,7 @@
           <site name="ft" size="0.003" group="4"/>
           <site name="peg_nominal" size="0.002" pos="-0.0195 -0.0125 0.04" quat="0 0.273619 -0.961838 0" group="4"/>
           <body name="peg_plate" pos="0 0 0.04" quat="0 1 0 0">
-            <geom name="peg_disc" size="0.042 0.005" pos="0 0 0.005" type="cylinder" contype="2" conaffinity="0" friction="0.41" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.2 0.45 0.8 1" density="1200"/>
+            <geom name="peg_disc" size="0.036 0.005" pos="0 0 0.005" type="cylinder" contype="2" conaffinity="0" friction="0.41" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.2 0.45 0.8 1" density="1200"/>
             <geom name="peg0" size="0.00598 0.0125" pos="0.025 0 -0.0125" type="cylinder" conaffinity="0" friction="0.41" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.95 0.8 0.2 1" density="1200"/>
             <geom name="peg1" size="0.00598 0.0125" pos="0.012 0.022 -0.0125" type="cylinder" conaffinity="0" friction="0.41" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.95 0.8 0.2 1" density="1200"/>
             <geom name="peg2" size="0.00598 0.0125" pos="-0.013 0.023 -0.0125" type="cylinder" conaffinity="0" friction="0.41" solref="0.004" solimp="0.1 0.9995 5e-06" rgba="0.95 0.55 0.1 1" density="1200"/>

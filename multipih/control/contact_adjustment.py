@@ -151,6 +151,9 @@ class ContactAdjustmentConfig:
             5° and l = 40 mm, more than a Q3 peg's radius with a 2 mm hole offset on top);
             levelling them about the pivot c turns them back but leaves them there. The seat
             measured the roll (its commanded turn ω), so the offset is known: ω × c.
+        reaim_max_slide_m: no re-aim when the seat itself moved the plate across the hole axis
+            by more than this: a hole's edge was guiding the tips (they are partly in it), and
+            the prediction would take them out again [m].
         lift_clear_m: the lift goes this far above the deepest point of the seat [m].
         dt_s: control period [s].
     """
@@ -198,6 +201,7 @@ class ContactAdjustmentConfig:
     push_max_nm: float = 0.04
     push_quiet: float = 0.125
     reaim_min_m: float = 0.001
+    reaim_max_slide_m: float = 0.0005
     lift_clear_m: float = 0.002
     dt_s: float = 0.002
 
@@ -230,6 +234,7 @@ class ContactAdjustmentConfig:
             "press_rate_n_s",
             "climb_tol_m",
             "lift_clear_m",
+            "reaim_max_slide_m",
             "tol_force_y_n",
             "tol_moment_nm",
             "tol_press_n",
@@ -623,8 +628,11 @@ class ContactAdjustmentController(Controller):
         if cfg.reaim_min_m <= 0.0 or self.reaimed:
             return False
         self.reaimed = True  # once per episode, whatever the outcome
-        shift = np.cross(self._adm_seat.x[3:], self._pivot_pbar)
         up = self._up_pbar
+        slid = self._adm_seat.x[:3] - float(self._adm_seat.x[:3] @ up) * up
+        if float(np.linalg.norm(slid)) > cfg.reaim_max_slide_m:
+            return False  # an edge of a hole guided the tips across: they are not on the flat
+        shift = np.cross(self._adm_seat.x[3:], self._pivot_pbar) - slid
         shift = shift - float(shift @ up) * up  # across the hole axis only
         if float(np.linalg.norm(shift)) < cfg.reaim_min_m:
             return False
