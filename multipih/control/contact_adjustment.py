@@ -164,7 +164,7 @@ class ContactAdjustmentConfig:
     press_down_n: float = 5.0
     mass_lin_kg: float = 3.0
     damping_lin_ns_m: float = 1500.0
-    mass_rot_kgm2: float = 0.004
+    mass_rot_kgm2: float = 0.006
     damping_rot_nms_rad: float = 3.0
     damping_rot_seat_nms_rad: float = 3.0
     damping_y_seat_ns_m: float = 6000.0
