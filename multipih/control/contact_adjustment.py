@@ -195,8 +195,8 @@ class ContactAdjustmentConfig:
     probe_max_drift_rad: float = 0.0
     probe_max_drift_m: float = 0.0
     decl_filter_tau_s: float = 0.2
-    push_tau_s: float = 0.5
-    push_max_n: float = 0.5
+    push_tau_s: float = 0.25
+    push_max_n: float = 1.0
     push_max_x_n: float = 1.0
     push_max_nm: float = 0.04
     push_quiet: float = 0.125
