@@ -8,17 +8,20 @@ The controller sees only the F/T reading, its own pose and the CAD hole frame. P
 2. **seat**: admittance on every axis but the tilt (rotation about Y_p̄, stage 2's unknown is
    held), a vertical press only (f_x wanted 0), the yaw held; it ends when the roll moment about
    the pivot has stayed small (both hull pegs carry load). With one peg loaded, m_z is friction
-   and an outward press would swing the plate about that peg, so neither is used yet;
+   and an outward press would swing the plate about that peg, so neither is used yet.
+   After the first seat, if the roll it made predicts the tips well aside of their holes
+   (``reaim_min_m``), **lift** clear, move across by that offset and approach again;
 3. **align**: the outward press grows to ``press_out_n``; admittance along the error of
    f_y, m_x, m_z (wanted 0) and of the press. The outward press loads the outward rims (N1):
    only N1 on both pegs fixes the yaw to first order (on the bottom-rim seats N2 alone the yaw
    is free to first order, docs/stage1.md). If the plate climbs (the outward press starts to lift
-   the pegs onto the outward rims, SIMNOTES' "slid off") the press is halved and frozen;
-4. **probe**: when the residuals are small and the commanded motion has been at rest for
-   ``hold_s``, each out-of-plane axis in turn gets a small wrench offset (+, then −). In the
-   constrained state the contacts block the motion; a friction-held wrong state (a peg hanging
-   on one rim, a yaw held by a wedge) moves. The probe passes when the motion stays below
-   ``probe_max_fraction`` of what the offset would cause in free space;
+   the pegs onto the outward rims, SIMNOTES' "slid off") the press is halved and frozen. A
+   bounded integral **push** on those errors speeds up a plate that creeps against friction;
+4. **probe**: when the residuals are small, the push quiet and the commanded motion has been at
+   rest for ``hold_s``, each out-of-plane axis in turn gets a small wrench offset (+, then −).
+   In the constrained state the contacts block the motion; a friction-held wrong state (a peg
+   hanging on one rim, a yaw held by a wedge) moves. The probe passes when the motion stays
+   below ``probe_max_fraction`` of what the offset would cause in free space;
 5. **reached**: declared after a full probe cycle passes with the residuals still small; the
    press is held. A failed cycle returns to align.
 
@@ -131,12 +134,12 @@ class ContactAdjustmentConfig:
         decl_filter_tau_s: time constant of the slower low-pass the declaration's residual
             test uses (align and probe phases) [s]; 0 = the phase tests' ``filter_tau_s``.
             It averages out the small contact chatter of the stiff constrained state.
-        push_tau_s: integral time of the align phase's push on the out-of-plane residuals
-            (f_y, m_c,x, m_c,z) [s]; 0 = off. A friction-held error creeps with a small
-            residual of constant sign (the restoring force barely above friction, or a tip
-            sliding on the top face towards its hole); the integral adds to it until the plate
-            slides. Against a stiff contact it decays: the robot's push there equals −integral,
-            so the integral sees −itself (docs/stage1.md, "The push").
+        push_tau_s: integral time of the align phase's push on the out-of-plane residuals (f_y,
+            m_c,x, m_c,z) and on the outward press error (f_x) [s]; 0 = off. A friction-held error
+            creeps with a small residual of constant sign (the restoring force barely above
+            friction, or a tip sliding on the top face towards its hole); the integral adds to it
+            until the plate slides. Against a stiff contact it decays: the robot's push there
+            equals −integral, so the integral sees −itself (docs/stage1.md, "The push").
         push_max_n: the push's bound along Y_p̄ [N].
         push_max_x_n: the push's bound along X_p̄, on the error of the outward press (a plate
             creeping outward on friction towards the outward rims) [N]; 0 = no push along X.
@@ -150,7 +153,8 @@ class ContactAdjustmentConfig:
             the tips about the roots, l·e aside of where the robot expects them (3.5 mm for
             5° and l = 40 mm, more than a Q3 peg's radius with a 2 mm hole offset on top);
             levelling them about the pivot c turns them back but leaves them there. The seat
-            measured the roll (its commanded turn ω), so the offset is known: ω × c.
+            measured the roll (its commanded turn ω), so the offset is known: ω × c, less
+            what the seat itself moved the plate across.
         reaim_max_slide_m: no re-aim when the seat itself moved the plate across the hole axis
             by more than this: a hole's edge was guiding the tips (they are partly in it), and
             the prediction would take them out again [m].
@@ -328,6 +332,9 @@ class ContactAdjustmentController(Controller):
         t_reached_s: time the constrained state was declared (``None`` before).
         probe_excursions: the last probe cycle's excursion per probed axis [rad, rad, m].
         probe_drift: the last full cycle's drift of the commanded pose (roll, yaw, y).
+        push: the align phase's integral push (see ``ContactAdjustmentConfig.push_tau_s``).
+        reaimed: the re-aim decision after the first seat has been taken.
+        reaim_shift_pbar_m: the move across it made, in {p̄} [m] (zero if none).
     """
 
     def __init__(self, config: ContactAdjustmentConfig, T_world_h: np.ndarray) -> None:
@@ -396,7 +403,7 @@ class ContactAdjustmentController(Controller):
 
     @property
     def push(self) -> np.ndarray:
-        """The align phase's integral push now (f_y, m_x, m_z; 0 elsewhere) [N, N·m]."""
+        """The align phase's integral push now (f_x, f_y, m_x, m_z; 0 on f_z, m_y) [N, N·m]."""
         return self._push.copy()
 
     @property
