@@ -178,26 +178,9 @@ def test_summary_counts_false_reached_separately() -> None:
     assert s["peak_force_n"] == 9.0
 
 
-def _run_synthetic(ctl: ContactAdjustmentController, reading, t_end: float) -> list[float]:
-    """Step the controller against a scripted reading (no simulator); returns the times."""
-    dt = ctl.config.dt_s
-    T = np.eye(4)
-    times = []
-    for k in range(round(t_end / dt)):
-        t = k * dt
-        obs = Observation(
-            t_s=t,
-            wrench_pbar=np.asarray(reading(ctl), dtype=float),
-            T_world_flange=T,
-            T_world_pbar=T,
-            q=np.zeros(6),
-            qd=np.zeros(6),
-        )
-        ctl.step(obs)
-        times.append(t)
-        if ctl.reached:
-            break
-    return times
+def _run_synthetic(ctl: ContactAdjustmentController, reading, t_end: float) -> None:
+    """Step the controller against a scripted reading (no simulator)."""
+    _run_integrated(ctl, lambda c, _x: reading(c), t_end)
 
 
 def _pressed(ctl: ContactAdjustmentController) -> np.ndarray:
@@ -260,8 +243,8 @@ def test_probe_admittance_keeps_the_discrete_update_stable() -> None:
 
 
 def _run_integrated(ctl: ContactAdjustmentController, reading, t_end: float) -> np.ndarray:
-    """Like :func:`_run_synthetic`, but the reading also sees the commanded motion so far (the
-    sum of the increments, small-angle); returns that sum."""
+    """Step the controller against a scripted reading (no simulator) that also sees the
+    commanded motion so far (the sum of the increments, small-angle); returns that sum."""
     dt = ctl.config.dt_s
     T = np.eye(4)
     x = np.zeros(6)

@@ -636,11 +636,14 @@ class ContactAdjustmentController(Controller):
             return False
         self.reaimed = True  # once per episode, whatever the outcome
         up = self._up_pbar
-        slid = self._adm_seat.x[:3] - float(self._adm_seat.x[:3] @ up) * up
+
+        def across(v: np.ndarray) -> np.ndarray:
+            return v - float(v @ up) * up  # the part across the hole axis
+
+        slid = across(self._adm_seat.x[:3])
         if float(np.linalg.norm(slid)) > cfg.reaim_max_slide_m:
             return False  # an edge of a hole guided the tips across: they are not on the flat
-        shift = np.cross(self._adm_seat.x[3:], self._pivot_pbar) - slid
-        shift = shift - float(shift @ up) * up  # across the hole axis only
+        shift = across(np.cross(self._adm_seat.x[3:], self._pivot_pbar) - slid)
         if float(np.linalg.norm(shift)) < cfg.reaim_min_m:
             return False
         self.reaim_shift_pbar_m = shift
@@ -657,11 +660,9 @@ class ContactAdjustmentController(Controller):
         while self._legs and float(np.linalg.norm(self._legs[0])) < 1e-9:
             self._legs.pop(0)
         if not self._legs:
+            # the seat admittance is still the one running; _start_seat resets it at contact
             self.phase = Phase.APPROACH
             self.phase_log.append((obs.t_s, Phase.APPROACH.value))
-            self._adm = self._adm_seat
-            self._adm_seat.reset()
-            self._ok_since = None
             return PoseIncrement(np.zeros(6))
         leg = self._legs[0]
         n = float(np.linalg.norm(leg))
