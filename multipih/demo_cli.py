@@ -1,7 +1,10 @@
 """Run one full three-stage episode (the main job): `multipih demo [--set Q1] [--seed N]`.
 
-A random grasp tilt (from the seed) over the range stage 2 supports, the UR5e cell with a noisy
-wrist sensor; prints progress, a summary (stage times, θ̂ vs the true θ, outcome), writes the
+The honest protocol (multipih.scenario): the cell believes the nominal grasp θ₀ (the middle of
+the set's supported range) and the nominal hole pose; the truth is drawn around it from the seed
+(θ = θ₀ ± 10°, out-of-plane ±2°, hole ±2 mm, ±3° yaw), the robot starts where the belief puts
+the tips. The UR5e cell with a noisy wrist sensor; prints progress, a summary (stage times, θ̂ vs
+the true θ, outcome), writes the
 episode file and says how to view it. The last line is JSON; the exit status is 0 on success.
 """
 
@@ -17,9 +20,10 @@ from pathlib import Path
 
 import numpy as np
 
-from multipih.experiment.pipeline import draw_deviation, make_strategy, run_episode
+from multipih.experiment.pipeline import make_strategy, run_episode
 from multipih.geometry import load_set
 from multipih.model import SceneConfig
+from multipih.scenario import draw_scenario
 from multipih.sim import Observation, SensorConfig, Sim, SimConfig
 from multipih.strategy import ThreeStageStrategy
 
@@ -67,12 +71,16 @@ class _Progress:
 def run(args: argparse.Namespace) -> int:
     peg_set = load_set(args.set)
     sim = Sim(peg_set, SceneConfig(drive=args.drive), SimConfig(time_limit_s=240.0), SensorConfig())
-    dev = draw_deviation(peg_set, np.random.default_rng(args.seed))
-    strategy = make_strategy(sim, seed=args.seed)
+    scn = draw_scenario(peg_set, np.random.default_rng(args.seed))
+    dev = scn.truth
+    strategy = make_strategy(sim, seed=args.seed, belief=scn.belief)
     print(
         f"multipih demo: {peg_set.name} ({peg_set.n_pegs} pegs, clearance "
         f"{peg_set.radial_clearance_mm:.3f} mm), {args.drive}, seed {args.seed}: "
-        f"grasp tilt θ = {math.degrees(dev.grasp_tilt_rad):.2f}° (unknown to the robot)",
+        f"the cell believes θ₀ = {scn.belief.grasp_tilt_deg:.1f}° ± "
+        f"{scn.belief.tilt_tol_deg:g}°; true grasp tilt θ = {scn.theta_true_deg:.2f}°, hole "
+        f"off by ({dev.hole_offset_h_m[0] * 1e3:+.2f}, {dev.hole_offset_h_m[1] * 1e3:+.2f}) mm "
+        f"and {math.degrees(dev.hole_rot_h_rad[2]):+.2f}° (unknown to the robot)",
         flush=True,
     )
     progress = _Progress()
@@ -95,7 +103,10 @@ def run(args: argparse.Namespace) -> int:
     wall = time.perf_counter() - t0
     out = Path(args.out)
     path = episode.save(out / f"episode_{peg_set.name}_seed{args.seed}.npz") if episode else None
-    print(f"  stage 1 (constrained state):   {row['stage1_time_s']:6.2f} s")
+    print(
+        f"  stage 1 (constrained state):   {row['stage1_time_s']:6.2f} s   "
+        f"(of which top-face search {row['search_time_s']:.2f} s)"
+    )
     print(
         f"  stage 2 (estimate, compensate): {row['stage2_time_s']:6.2f} s   "
         f"θ̂ = {row['theta_est_deg']:.2f}°  (true {row['theta_true_deg']:.2f}°, "

@@ -33,6 +33,7 @@ from multipih.control.admittance import AdmittanceController, force_tracking_con
 from multipih.control.base import Controller
 from multipih.control.contact_adjustment import ContactAdjustmentConfig, ContactAdjustmentController
 from multipih.control.insertion import InsertionConfig, InsertionController, Regressor
+from multipih.control.search import SearchConfig, Stage1Prior
 from multipih.estimation import (
     PegHoleGeometry,
     TiltEstimate,
@@ -62,6 +63,8 @@ class StrategyConfig:
 
     Attributes:
         stage1: the contact adjustment.
+        search: stage 1's top-face search (runs when the strategy has a
+            :class:`~multipih.control.search.Stage1Prior`).
         mu: the calibrated friction coefficient μ* (from the calibration protocol).
         probe_press_n: the stage-2 press straight down in {p̄} [N].
         probe_settle_s: press this long after the declaration before the rock [s].
@@ -109,6 +112,7 @@ class StrategyConfig:
     """
 
     stage1: ContactAdjustmentConfig = field(default_factory=ContactAdjustmentConfig)
+    search: SearchConfig = field(default_factory=SearchConfig)
     mu: float = 0.39
     probe_press_n: float = 10.0
     probe_settle_s: float = 0.6
@@ -144,6 +148,8 @@ class StrategyConfig:
             raise ConfigError(
                 f"stage1: expected ContactAdjustmentConfig, got {type(self.stage1).__name__}"
             )
+        if not isinstance(self.search, SearchConfig):
+            raise ConfigError(f"search: expected SearchConfig, got {type(self.search).__name__}")
         if not isinstance(self.stage3, InsertionConfig):
             raise ConfigError(f"stage3: expected InsertionConfig, got {type(self.stage3).__name__}")
         check_range("mu", self.mu, 0.0, 2.0, lo_open=True, hi_open=True)
@@ -207,6 +213,9 @@ class ThreeStageStrategy(Controller):
         info: what the cell knows of the scene (nominal hole frame, tool transform, pair).
         regressor: the stage-3 GMR (anything with ``predict``; see InsertionController).
         S: the compliant component indices for Algorithm 1.
+        prior: what the cell's belief says about where the tips land
+            (:meth:`multipih.scenario.CellBelief.stage1_prior`); stage 1 searches the top face
+            with it. ``None``: no search.
     """
 
     def __init__(
@@ -216,8 +225,10 @@ class ThreeStageStrategy(Controller):
         info: SceneInfo,
         regressor: Regressor | None = None,
         S: Sequence[int] | np.ndarray | None = None,
+        prior: Stage1Prior | None = None,
     ) -> None:
         self.config = config
+        self.prior = prior
         self.peg_set = peg_set
         self.info = info
         self.geometry = PegHoleGeometry.from_diameters(
@@ -255,6 +266,7 @@ class ThreeStageStrategy(Controller):
             s3 = replace(s3, contact_within_m=within)
         self._stage3 = InsertionController(s3, self._regressor, self._S)
         self._t_stage = 0.0 if obs is None else obs.t_s
+        self._search_before_s = 0.0
         self._fresh_stages_1_2()
         self._t_settle = 0.0
         self._T_h_world = inv_T(self.info.T_world_h)
@@ -269,7 +281,9 @@ class ThreeStageStrategy(Controller):
 
     def _fresh_stages_1_2(self) -> None:
         """A new stage-1 controller and an empty stage-2 window (at reset and on a retry)."""
-        self._stage1 = ContactAdjustmentController(self.config.stage1, self.info.T_world_h)
+        self._stage1 = ContactAdjustmentController(
+            self.config.stage1, self.info.T_world_h, prior=self.prior, search=self.config.search
+        )
         self._window: list[np.ndarray] = []
         self._betas: list[float] = []
         self._press: AdmittanceController | None = None
@@ -292,6 +306,11 @@ class ThreeStageStrategy(Controller):
     def finished(self) -> bool:
         """The strategy has nothing more to do (after an abort's retract)."""
         return self.stage is Stage.DONE
+
+    @property
+    def search_time_s(self) -> float:
+        """Time stage 1 spent searching the top face, over every entry of stage 1 [s]."""
+        return self._search_before_s + self._stage1.search_time_s
 
     @property
     def stage3_log(self) -> Any:
@@ -331,6 +350,7 @@ class ThreeStageStrategy(Controller):
         self._retries_left -= 1
         self._event(obs.t_s, "retry", stage=self.stage.value, reason=reason)
         self._lift(self.config.retry_lift_m)
+        self._search_before_s += self._stage1.search_time_s
         self._fresh_stages_1_2()
         self._enter(Stage.STAGE1, obs.t_s, "retry_lift")
         return self._next_move(obs)
@@ -373,6 +393,8 @@ class ThreeStageStrategy(Controller):
                 self._t_stage = t
             cmd: Command = self._stage1.step(obs)
             self.substate = self._stage1.phase.value
+            if self._stage1.failed:
+                return self._abort(obs, f"stage 1: {self._stage1.failure}")
             if self._stage1.reached:
                 self._event(t, "constrained_state", residuals=self._stage1.residuals.tolist())
                 self._enter(Stage.STAGE2, t, "lift" if c.tare_lift_m > 0 else "settle")

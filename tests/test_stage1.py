@@ -16,17 +16,39 @@ from multipih.control.contact_adjustment import (
 from multipih.exceptions import ConfigError, SpecError
 from multipih.experiment.stage1 import (
     Stage1Criteria,
-    Stage1Ranges,
     _hull_contacts,
     check_truth,
     out_of_plane_angles_rad,
-    start_position_h_m,
     summarise,
 )
 from multipih.geometry import PegHoleSet
 from multipih.geometry.transforms import make_T, rotx, roty, rotz, so3_exp
 from multipih.model import SceneConfig
+from multipih.scenario import CellBelief
+from multipih.scenario import start_position_h_m as start_from_belief
 from multipih.sim import InitialDeviation, Observation, SensorConfig, Sim, SimConfig
+
+
+def start_position_h_m(
+    peg_set: PegHoleSet,
+    tilt_rad: float,
+    rot_x_rad: float,
+    rot_z_rad: float,
+    gap_m: float,
+    inward_m: float = 0.0,
+) -> tuple[float, float, float]:
+    """The controller tests place the plate from a belief that *is* the truth (zero tolerance
+    on the tilt): they test the adjustment from a known landing, not the honest protocol."""
+    oop = math.degrees(max(abs(rot_x_rad), abs(rot_z_rad)))
+    belief = CellBelief(
+        grasp_tilt_deg=math.degrees(tilt_rad),
+        tilt_tol_deg=0.0,
+        out_of_plane_tol_deg=oop,
+        position_tol_mm=inward_m * 1e3,
+        yaw_tol_deg=0.0,
+        start_gap_mm=gap_m * 1e3,
+    )
+    return start_from_belief(peg_set, belief)
 
 
 @pytest.fixture(scope="session")
@@ -108,14 +130,6 @@ def test_start_puts_the_lowest_hull_rim_point_at_the_gap(tiny_set: PegHoleSet) -
     # the inward aim moves only X, by exactly the bias
     xi, yi, zi = start_position_h_m(tiny_set, th, 0.0, 0.0, 1e-3, inward_m=1e-3)
     assert (xi, yi, zi) == pytest.approx((x0 - 1e-3, y0, z0))
-
-
-def test_start_inward_defaults_to_the_offset_range() -> None:
-    assert Stage1Ranges().start_inward_mm == 2.0
-    assert Stage1Ranges(offset_mm=0.5).start_inward_mm == 0.5
-    assert Stage1Ranges(offset_mm=0.5, start_inward_mm=0.0).start_inward_mm == 0.0
-    with pytest.raises(ConfigError, match="start_inward_mm"):
-        Stage1Ranges(start_inward_mm=50.0)
 
 
 @pytest.mark.parametrize(
@@ -392,7 +406,7 @@ def test_peg_plate_height_in_the_constrained_state() -> None:
     old = dataclasses.replace(q2, peg_plate_radius_mm=42.0)
     assert peg_plate_height_m(old, math.radians(58.0)) < 0.0
     with pytest.raises(ConfigError, match="tilt_deg"):
-        check_tilt_range(old, Stage1Ranges())
+        check_tilt_range(old, (20.0, 60.0))
     # by hand at 60°: l cos θ − (d − r) sin θ − 2 (R − r cos θ) cos θ / sin θ
     th = math.radians(60.0)
     d, r, R, l = peg_plate_overhang_m(q2), q2.peg_radius_m, q2.hole_radius_m, q2.peg_length_m

@@ -42,12 +42,14 @@ from __future__ import annotations
 import enum
 import math
 from dataclasses import asdict, dataclass
+from typing import Any
 
 import numpy as np
 
 from multipih._validate import check_nonneg, check_positive, check_range
 from multipih.control.admittance import AdmittanceConfig, AdmittanceController
 from multipih.control.base import Controller
+from multipih.control.search import SearchConfig, SearchStatus, Stage1Prior, TopFaceSearch
 from multipih.exceptions import ConfigError
 from multipih.geometry.transforms import inv_T, so3_exp
 from multipih.sim.types import Observation, PoseIncrement
@@ -64,6 +66,8 @@ class Phase(enum.Enum):
     PROBE = "probe"  # probing each out-of-plane axis with a small wrench offset
     REACHED = "reached"  # declared; holding the press
     LIFT = "lift"  # up out of the holes and across by the seat's predicted tip offset
+    SEARCH = "search"  # on the top face: sliding at a constant press until a hole's rim blocks
+    FAILED = "failed"  # the search ran out (``failure`` says how); holding still
 
 
 #: out-of-plane axes probed, in order: rotation about X_p̄, about Z_p̄, translation along Y_p̄
@@ -97,6 +101,11 @@ class ContactAdjustmentConfig:
             off its inward rim and made the true state yield to the probe). Its inertia is
             raised with it to keep (D/M)·dt <= 1.
         max_speed_m_s: translational speed limit in contact [m/s].
+        max_descent_m_s: in contact, the pivot never moves down the hole axis faster than this
+            [m/s]; ``None`` = ``approach_speed_m_s``, the speed the robot makes contact at. A
+            plate whose tips rest on a hole's edge slides in when the adjustment moves it
+            across, the press then loses its contact and would follow at ``max_speed_m_s``
+            into the constrained state's stiff wedge.
         max_rate_rad_s: rotation rate limit in contact [rad/s].
         max_force_error_n: force error clip [N].
         max_moment_error_nm: moment error clip [N·m].
@@ -174,6 +183,7 @@ class ContactAdjustmentConfig:
     damping_y_seat_ns_m: float = 6000.0
     damping_rot_probe_nms_rad: float = 6.0
     max_speed_m_s: float = 0.005
+    max_descent_m_s: float | None = None
     max_rate_rad_s: float = 0.1
     max_force_error_n: float = 20.0
     max_moment_error_nm: float = 1.0
@@ -265,6 +275,8 @@ class ContactAdjustmentConfig:
             "reaim_min_m",
         ):
             object.__setattr__(self, name, check_nonneg(name, getattr(self, name)))
+        desc = self.approach_speed_m_s if self.max_descent_m_s is None else self.max_descent_m_s
+        object.__setattr__(self, "max_descent_m_s", check_positive("max_descent_m_s", desc))
         yaw = self.probe_moment_nm if self.probe_moment_yaw_nm is None else self.probe_moment_yaw_nm
         object.__setattr__(self, "probe_moment_yaw_nm", check_nonneg("probe_moment_yaw_nm", yaw))
         if self.pivot not in PIVOTS:
@@ -325,6 +337,10 @@ class ContactAdjustmentController(Controller):
     Args:
         config: the parameters.
         T_world_h: the nominal hole frame from CAD (``sim.info.T_world_h``), 4x4.
+        prior: the belief's numbers for the top-face search (:class:`~multipih.control.search.
+            Stage1Prior`); ``None`` = no search (the seat starts at the first contact).
+        search: the search's parameters (default :class:`~multipih.control.search.
+            SearchConfig`).
 
     Attributes:
         phase: :class:`Phase` now.
@@ -335,9 +351,18 @@ class ContactAdjustmentController(Controller):
         push: the align phase's integral push (see ``ContactAdjustmentConfig.push_tau_s``).
         reaimed: the re-aim decision after the first seat has been taken.
         reaim_shift_pbar_m: the move across it made, in {p̄} [m] (zero if none).
+        searches: one entry per search run (start and end time, status, travel, drop).
+        failure: why the controller gave up (``"search_exhausted"``, ``"search_timeout"``),
+            else ``None``.
     """
 
-    def __init__(self, config: ContactAdjustmentConfig, T_world_h: np.ndarray) -> None:
+    def __init__(
+        self,
+        config: ContactAdjustmentConfig,
+        T_world_h: np.ndarray,
+        prior: Stage1Prior | None = None,
+        search: SearchConfig | None = None,
+    ) -> None:
         if not isinstance(config, ContactAdjustmentConfig):
             raise ConfigError(
                 f"config: expected ContactAdjustmentConfig, got {type(config).__name__}"
@@ -347,6 +372,12 @@ class ContactAdjustmentController(Controller):
             raise ConfigError(f"T_world_h: expected a finite 4x4 pose, got shape {T.shape}")
         self.config = config
         self.T_world_h = T.copy()
+        search = search or SearchConfig()
+        self._search = (
+            TopFaceSearch(search, prior, config.dt_s)
+            if prior is not None and search.pattern != "off"
+            else None
+        )
         self._adm_seat = AdmittanceController(config.admittance(seat=True))
         self._adm_align = AdmittanceController(config.admittance())
         self._adm_probe = AdmittanceController(config.admittance(probe=True))
@@ -395,6 +426,8 @@ class ContactAdjustmentController(Controller):
             [c.push_max_x_n, c.push_max_n, 0.0, c.push_max_nm, 0.0, c.push_max_nm]
         )
         self.reaimed = False
+        self.searches: list[dict[str, Any]] = []
+        self.failure: str | None = None
         self.reaim_shift_pbar_m = np.zeros(3)
         self._legs: list[np.ndarray] = []
         self._z_contact = 0.0
@@ -409,6 +442,20 @@ class ContactAdjustmentController(Controller):
     @property
     def reached(self) -> bool:
         return self.phase is Phase.REACHED
+
+    @property
+    def failed(self) -> bool:
+        return self.phase is Phase.FAILED
+
+    @property
+    def search_time_s(self) -> float:
+        """Time spent searching on the top face, over every search so far [s]."""
+        done = 0.0
+        for e in self.searches:
+            done += float(e["t_end_s"]) - float(e["t_start_s"])
+        if self.phase is Phase.SEARCH and self._search is not None:
+            done += self._search.elapsed_s
+        return done
 
     @property
     def pivot_pbar_m(self) -> np.ndarray:
@@ -453,13 +500,24 @@ class ContactAdjustmentController(Controller):
         self._up_pbar = obs.T_world_pbar[:3, :3].T @ self.T_world_h[:3, 2]
         if self.phase is Phase.LIFT:
             return self._lift_step(obs)
+        if self.phase is Phase.FAILED:
+            return PoseIncrement(np.zeros(6))
         if self.phase is Phase.APPROACH:
             if float(np.linalg.norm(w[:3])) < cfg.contact_force_n:
                 v = np.zeros(6)
                 v[:3] = -cfg.approach_speed_m_s * self._up_pbar
                 self._v = v
                 return PoseIncrement(v * cfg.dt_s)
-            self._start_seat(obs)
+            if self.t_contact_s is None:
+                self.t_contact_s = t
+            if self._search is not None:
+                self._start_search(obs)
+            else:
+                self._start_seat(obs)
+        if self.phase is Phase.SEARCH:
+            inc = self._search_step(obs)
+            if inc is not None:
+                return inc
         wc = self._about_pivot(w)
         self._w_filt += self._alpha * (wc - self._w_filt)
         self._w_decl += self._alpha_decl * (wc - self._w_decl)
@@ -481,10 +539,23 @@ class ContactAdjustmentController(Controller):
         self._adm.set_wrench_des(wdes)
         v = self._adm.velocity(wa)
         v[4] = 0.0
+        self._limit_descent(v)
         self._v = v
         self._v_filt += self._alpha * (v - self._v_filt)
         self._advance(t)
         return self._increment(v)
+
+    def _limit_descent(self, v: np.ndarray) -> None:
+        """Clip the pivot's speed down the hole axis to ``max_descent_m_s`` (in place, and in
+        the running admittance's state)."""
+        up = self._up_pbar
+        lim = float(self.config.max_descent_m_s)  # type: ignore[arg-type]
+        vz = float(v[:3] @ up)
+        if vz < -lim:
+            dv = (vz + lim) * up
+            v[:3] -= dv
+            self._adm.v[:3] -= dv
+            self._adm.x[:3] -= dv * self.config.dt_s
 
     # -- phases -------------------------------------------------------------------------------
 
@@ -515,6 +586,49 @@ class ContactAdjustmentController(Controller):
         p = self._push + (wa - wdes) * (cfg.dt_s / cfg.push_tau_s)
         self._push = np.clip(p, -self._push_max, self._push_max)
         return self._push
+
+    def _height_m(self, obs: Observation) -> float:
+        """O_p̄'s height above the nominal top face, along the nominal hole axis [m]."""
+        d = obs.T_world_pbar[:3, 3] - self.T_world_h[:3, 3]
+        return float(d @ self.T_world_h[:3, 2])
+
+    def _start_search(self, obs: Observation) -> None:
+        if self._search is None:
+            raise ConfigError("search: no prior was given")
+        self.phase = Phase.SEARCH
+        self.phase_log.append((obs.t_s, Phase.SEARCH.value))
+        self._search.start(obs.t_s, self._up_pbar)
+        self._v = np.zeros(6)
+
+    def _search_step(self, obs: Observation) -> PoseIncrement | None:
+        """One search period; ``None`` once the search has handed over to the seat."""
+        srch = self._search
+        if srch is None:
+            raise ConfigError("search: no prior was given")
+        inc, status = srch.step(obs.t_s, obs.wrench_pbar, self._height_m(obs), self._up_pbar)
+        if status is SearchStatus.RUNNING:
+            self._v = inc / self.config.dt_s
+            return PoseIncrement(inc)
+        self.searches.append(
+            {
+                "t_start_s": srch.t_start_s,
+                "t_end_s": srch.t_end_s,
+                "status": status.value,
+                "travel_mm": 1e3 * srch.travel_m,
+                "path_mm": 1e3 * srch.path_m,
+                "dropped": srch.dropped,
+                "lateral_n": srch.lateral_n,
+            }
+        )
+        if status in (SearchStatus.BLOCKED, SearchStatus.DROPPED):
+            self._v = np.zeros(6)
+            self._start_seat(obs)
+            return None
+        self.failure = f"search_{status.value}"
+        self.phase = Phase.FAILED
+        self.phase_log.append((obs.t_s, Phase.FAILED.value))
+        self._v = np.zeros(6)
+        return PoseIncrement(inc)
 
     def _start_seat(self, obs: Observation) -> None:
         self.phase = Phase.SEAT

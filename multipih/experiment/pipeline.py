@@ -15,46 +15,47 @@ import json
 import math
 import time
 from collections.abc import Callable
+from dataclasses import asdict
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
 from multipih.experiment.episode import Episode, EpisodeRecorder
-from multipih.experiment.estimation import SUPPORTED_RANGE_DEG
 from multipih.experiment.runner import run_trials
 from multipih.experiment.skills import load_skill, skill_available
-from multipih.experiment.stage1 import start_position_h_m
+from multipih.experiment.stage1 import (
+    Stage1Criteria,
+    add_spread_arguments,
+    check_truth,
+    spread_from_args,
+)
 from multipih.geometry import PegHoleSet, load_set
 from multipih.model import SceneConfig
+from multipih.scenario import CellBelief, TruthSpread, draw_scenario
 from multipih.sim import InitialDeviation, Observation, PoseIncrement, SensorConfig, Sim, SimConfig
 from multipih.strategy import Stage, StrategyConfig, ThreeStageStrategy
 
-THETA_RANGE_DEG = (20.0, 60.0)
-OUT_OF_PLANE_DEG = 2.0
-OFFSET_MM = 1.0
-START_INWARD_MM = OFFSET_MM  # aim inward by the hole-position tolerance (see Stage1Ranges)
 
-
-def draw_deviation(peg_set: PegHoleSet, rng: np.random.Generator) -> InitialDeviation:
-    """A random scene: θ over the set's supported range (stage 2's: 20°–60°, Q2 24°–50°),
-    out-of-plane grasp errors, hole position error."""
-    th = math.radians(rng.uniform(*SUPPORTED_RANGE_DEG.get(peg_set.name, THETA_RANGE_DEG)))
-    ex, ez = (math.radians(rng.uniform(-OUT_OF_PLANE_DEG, OUT_OF_PLANE_DEG)) for _ in range(2))
-    off = rng.uniform(-OFFSET_MM, OFFSET_MM, 2) * 1e-3
-    return InitialDeviation(
-        grasp_tilt_rad=th,
-        grasp_rot_x_rad=ex,
-        grasp_rot_z_rad=ez,
-        hole_offset_h_m=(float(off[0]), float(off[1]), 0.0),
-        start_h_m=start_position_h_m(peg_set, th, ex, ez, 0.002, inward_m=START_INWARD_MM * 1e-3),
-    )
+def draw_deviation(
+    peg_set: PegHoleSet, rng: np.random.Generator, spread: TruthSpread | None = None
+) -> InitialDeviation:
+    """The truth of one honest scene (:func:`multipih.scenario.draw_scenario`), with the start
+    from the belief."""
+    return draw_scenario(peg_set, rng, spread).truth
 
 
 def make_strategy(
-    sim: Sim, *, method: str = "E", seed: int = 0, mu: float | None = None
+    sim: Sim,
+    *,
+    method: str = "E",
+    seed: int = 0,
+    mu: float | None = None,
+    belief: CellBelief | None = None,
+    search: str = "directed",
 ) -> ThreeStageStrategy:
-    """The strategy for a simulator's set, with the set's learned skill and calibrated μ*."""
+    """The strategy for a simulator's set, with the set's learned skill and calibrated μ*;
+    stage 1 searches with the belief's prior (default :meth:`CellBelief.for_set`)."""
     from dataclasses import replace
 
     skill = load_skill(sim.peg_set.name) if skill_available(sim.peg_set.name) else None
@@ -76,13 +77,16 @@ def make_strategy(
         base,
         mu=mu if mu is not None else (skill.mu if skill else sim.peg_set.friction),
         stage3=stage3,
+        search=replace(base.search, pattern=search),
     )
+    belief = belief or CellBelief.for_set(sim.peg_set)
     return ThreeStageStrategy(
         cfg,
         sim.peg_set,
         sim.info,
         regressor=skill.regressor if skill else None,
         S=skill.S if skill else None,
+        prior=belief.stage1_prior(sim.peg_set),
     )
 
 
@@ -135,6 +139,7 @@ def run_episode(
             else float("nan")
         ),
         "total_time_s": out.t_s,
+        "search_time_s": strategy.search_time_s,
         **{f"{k}_time_s": v for k, v in times.items()},
         "wall_s": wall,
     }
@@ -191,10 +196,45 @@ def _sim(set_name: str, drive: str, chamfer_mm: float | None = None) -> Sim:
 def pipeline_trial(spec: dict[str, Any]) -> dict[str, Any]:
     sim = _sim(spec["set"], spec["drive"], spec.get("chamfer_mm"))
     rng = np.random.default_rng(spec["seed"])
-    dev = draw_deviation(sim.peg_set, rng)
-    strategy = make_strategy(sim, seed=int(spec["seed"]))
+    spread = TruthSpread(**spec["spread"]) if "spread" in spec else TruthSpread()
+    scn = draw_scenario(sim.peg_set, rng, spread)
+    strategy = make_strategy(
+        sim, seed=int(spec["seed"]), belief=scn.belief, search=spec.get("search", "directed")
+    )
+    # score every stage-1 declaration against the truth (the strategy never sees this)
+    declarations: list[dict[str, Any]] = []
+    criteria = Stage1Criteria()
+
+    def on_step(obs: Observation, st: ThreeStageStrategy) -> None:
+        n = sum(1 for e in st.events if e["kind"] == "constrained_state")
+        if n > len(declarations):
+            chk = check_truth(
+                sim.ground_truth(with_contacts=True), sim.peg_set, sim.info.pair, criteria
+            )
+            declarations.append({"t_s": obs.t_s, "ok": chk.ok, "why": chk.why})
+
     row, ep = run_episode(
-        sim, strategy, seed=int(spec["seed"]), deviation=dev, record=bool(spec["episodes"])
+        sim,
+        strategy,
+        seed=int(spec["seed"]),
+        deviation=scn.truth,
+        record=bool(spec["episodes"]),
+        on_step=on_step,
+    )
+    truth = scn.truth
+    row.update(
+        {
+            "scenario": spec.get("scenario", "honest"),
+            "theta_belief_deg": scn.belief.grasp_tilt_deg,
+            "rot_x_deg": math.degrees(truth.grasp_rot_x_rad),
+            "rot_z_deg": math.degrees(truth.grasp_rot_z_rad),
+            "offset_x_mm": truth.hole_offset_h_m[0] * 1e3,
+            "offset_y_mm": truth.hole_offset_h_m[1] * 1e3,
+            "yaw_deg": math.degrees(truth.hole_rot_h_rad[2]),
+            "declarations": len(declarations),
+            "false_reached": sum(1 for d in declarations if not d["ok"]),
+            "declaration_why": ";".join(d["why"] for d in declarations if not d["ok"]),
+        }
     )
     if ep is not None:
         path = Path(spec["out"]) / "episodes" / f"{spec['id']}.npz"
@@ -204,11 +244,11 @@ def pipeline_trial(spec: dict[str, Any]) -> dict[str, Any]:
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--sets", nargs="+", default=["Q1", "Q2", "Q3"])
-    p.add_argument("--trials", type=int, default=40)
-    p.add_argument("--out", required=True)
-    p.add_argument("--drive", default="ur5e", choices=["ur5e", "wrist"])
-    p.add_argument("--processes", type=int, default=None)
+    p.add_argument("--sets", nargs="+", default=["Q1", "Q2", "Q3"], help="sets (default Q1 Q2 Q3)")
+    p.add_argument("--trials", type=int, default=40, help="episodes per set (default 40)")
+    p.add_argument("--out", required=True, help="output folder")
+    p.add_argument("--drive", default="ur5e", choices=["ur5e", "wrist"], help="default ur5e")
+    p.add_argument("--processes", type=int, default=None, help="worker processes (default: cores)")
     p.add_argument("--seed", type=int, default=1000, help="first seed (trial i uses seed + i)")
     p.add_argument("--no-episodes", action="store_true", help="do not write episode files")
     p.add_argument(
@@ -217,10 +257,12 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
         default=None,
         help="give the holes this 45° entry chamfer instead of the spec's (Table III used 0.5)",
     )
+    add_spread_arguments(p)
 
 
 def run(args: argparse.Namespace) -> int:
     out = Path(args.out)
+    spread = spread_from_args(args)
     specs = [
         {
             "id": f"{s}_{args.drive}_{i:03d}",
@@ -229,6 +271,9 @@ def run(args: argparse.Namespace) -> int:
             "seed": args.seed + i,
             "episodes": not args.no_episodes,
             "chamfer_mm": args.chamfer_mm,
+            "spread": asdict(spread),
+            "scenario": args.scenario or "honest",
+            "search": args.search,
             "out": str(out),
         }
         for i in range(args.trials)  # trial-major: an interrupted run covers every set
@@ -241,6 +286,10 @@ def run(args: argparse.Namespace) -> int:
         "wall_s": time.perf_counter() - t0,
         "drive": args.drive,
         "trials": args.trials,
+        "spread": asdict(spread),
+        "scenario": args.scenario or "honest",
+        "search": args.search,
+        "seed": args.seed,
     }
     write_tables(out, rows, summary)
     print(json.dumps(summary, sort_keys=True))
@@ -275,6 +324,15 @@ def summarise(rows: list[dict[str, Any]], sets: list[str]) -> dict[str, Any]:
             "theta_mae_deg": float(err.mean()) if err.size else float("nan"),
             "theta_max_deg": float(err.max()) if err.size else float("nan"),
             "failures": fails,
+            "false_reached": sum(int(r.get("false_reached", 0)) for r in rs),
+            "stage1_force_limit": sum(
+                1
+                for r in rs
+                if r.get("failed_stage") == "stage1" and r.get("outcome") == "force_limit"
+            ),
+            "search_time_mean_s": float(np.mean([r.get("search_time_s", 0.0) for r in ok]))
+            if ok
+            else float("nan"),
         }
         for st in ("stage1", "stage2", "stage3"):
             v = np.array(
@@ -303,8 +361,8 @@ def write_tables(out: Path, rows: list[dict[str, Any]], summary: dict[str, Any])
             w.writerow({k: r.get(k, "") for k in keys})
     lines = [
         "| set | SR | cycle time mean ± std (min) [s] | stage 1 | stage 2 | stage 3 "
-        "| θ MAE (max) [°] | failures |",
-        "|---|---|---|---|---|---|---|---|",
+        "| of which search | θ MAE (max) [°] | false reached | failures |",
+        "|---|---|---|---|---|---|---|---|---|---|",
     ]
     for s, e in summary.items():
         if s.startswith("_"):
@@ -313,8 +371,8 @@ def write_tables(out: Path, rows: list[dict[str, Any]], summary: dict[str, Any])
             f"| {s} | {e['successes']}/{e['trials']} | {e['cycle_time_mean_s']:.2f} ± "
             f"{e['cycle_time_std_s']:.2f} ({e['cycle_time_min_s']:.2f}) | "
             f"{e['stage1_time_mean_s']:.2f} | {e['stage2_time_mean_s']:.2f} | "
-            f"{e['stage3_time_mean_s']:.2f} | "
-            f"{e['theta_mae_deg']:.2f} ({e['theta_max_deg']:.2f}) | "
+            f"{e['stage3_time_mean_s']:.2f} | {e.get('search_time_mean_s', float('nan')):.2f} | "
+            f"{e['theta_mae_deg']:.2f} ({e['theta_max_deg']:.2f}) | {e.get('false_reached', 0)} | "
             f"{'; '.join(f'{k} ×{v}' for k, v in e['failures'].items()) or '—'} |"
         )
     (out / "pipeline.md").write_text("\n".join(lines) + "\n", encoding="utf-8")

@@ -3,8 +3,10 @@
 ``multipih experiment stage1 --set Q1 --trials 100 --out results/stage1/Q1 [--drive ur5e|wrist]
 [--processes P]``
 
-Each trial draws an initial condition from the documented ranges (:class:`Stage1Ranges`), puts
-the robot above the holes, runs :class:`~multipih.control.contact_adjustment.
+Each trial draws the truth around the cell's belief (:mod:`multipih.scenario`: θ = θ₀ ± δ,
+out-of-plane grasp errors, hole offset and yaw), starts the robot where the *belief* puts the
+tips (inward of their holes by the most the tolerances can put them outward), runs
+:class:`~multipih.control.contact_adjustment.
 ContactAdjustmentController` until it declares the constrained state (or a time budget runs
 out), and scores the declaration against the simulator's truth:
 
@@ -34,18 +36,26 @@ from typing import Any
 
 import numpy as np
 
-from multipih._validate import check_nonneg, check_positive, check_range
 from multipih.control.contact_adjustment import (
     ContactAdjustmentConfig,
     ContactAdjustmentController,
     Phase,
 )
+from multipih.control.search import PATTERNS, SearchConfig
 from multipih.exceptions import ConfigError
 from multipih.experiment.runner import run_trials
 from multipih.geometry import PegHoleSet, equivalent_plane, load_set
 from multipih.geometry.derived import peg_plate_height_m
-from multipih.geometry.transforms import inv_T, rotx, roty, rotz
+from multipih.geometry.transforms import inv_T
 from multipih.model import SceneConfig
+from multipih.scenario import (
+    SEED004_SCENARIOS,
+    CellBelief,
+    TruthSpread,
+    draw_truth,
+    seed004_spread,
+    start_position_h_m,
+)
 from multipih.sim import GroundTruth, InitialDeviation, SensorConfig, Sim, SimConfig
 
 #: failure reasons (typed): the first that applies is recorded
@@ -60,50 +70,10 @@ REASONS = (
     "sim_sensor_fault",
     "sim_timeout",
     "sim_other",
+    "search_exhausted",  # the top-face search travelled the belief's whole span, no hole
+    "search_timeout",  # the search's time budget ran out
     "error",
 )
-
-
-@dataclass(frozen=True)
-class Stage1Ranges:
-    """The initial conditions' ranges (uniform draws).
-
-    Attributes:
-        tilt_deg: grasp tilt θ about Y_p [deg], the range stage 2 supports (docs/statics.md).
-        rot_x_deg: out-of-plane grasp error about X_p, |value| up to this [deg].
-        rot_z_deg: out-of-plane grasp error about Z_p, |value| up to this [deg].
-        offset_mm: hole plate offset along X_h and Y_h, |value| up to this [mm].
-        start_gap_mm: the lowest point of the hull pegs' tips starts this far above the
-            nominal top face [mm].
-        start_inward_mm: the start aims the tips this far inward (−X_h) of their nominal
-            constrained-state position; ``None`` = ``offset_mm``. Inward is the forgiving side:
-            a tip too far outward puts its lowest (outward) edge on the top face beyond the
-            outward rim — the outward press then drags the plate across the hole plate —
-            while a tip too far inward drops its lowest edge into the hole and the press slides
-            it out into the two-point contact. At θ = 20° the outward margin is only
-            R − r cos θ (0.33 mm on Q3) [mm].
-    """
-
-    tilt_deg: tuple[float, float] = (20.0, 60.0)
-    rot_x_deg: float = 5.0
-    rot_z_deg: float = 5.0
-    offset_mm: float = 2.0
-    start_gap_mm: float = 1.0
-    start_inward_mm: float | None = None
-
-    def __post_init__(self) -> None:
-        lo, hi = (float(v) for v in self.tilt_deg)
-        check_range("tilt_deg[0]", lo, 0.0, 80.0)
-        check_range("tilt_deg[1]", hi, lo, 80.0)
-        object.__setattr__(self, "tilt_deg", (lo, hi))
-        check_range("rot_x_deg", self.rot_x_deg, 0.0, 20.0)
-        check_range("rot_z_deg", self.rot_z_deg, 0.0, 20.0)
-        check_nonneg("offset_mm", self.offset_mm)
-        check_positive("start_gap_mm", self.start_gap_mm)
-        inward = float(self.offset_mm) if self.start_inward_mm is None else self.start_inward_mm
-        object.__setattr__(
-            self, "start_inward_mm", check_range("start_inward_mm", inward, -10.0, 10.0)
-        )
 
 
 @dataclass(frozen=True)
@@ -120,35 +90,6 @@ class Stage1Criteria:
 
 
 # -- geometry of the start and of the truth ---------------------------------------------------
-
-
-def start_position_h_m(
-    peg_set: PegHoleSet,
-    tilt_rad: float,
-    rot_x_rad: float,
-    rot_z_rad: float,
-    gap_m: float,
-    inward_m: float = 0.0,
-) -> tuple[float, float, float]:
-    """Where the robot starts O_p̄ in the nominal {h}: the hull tips over their holes.
-
-    The scenario (not the controller) places the plate: the hull tips' centres at their
-    constrained-state offset −(R − r cos θ) along X_h, moved ``inward_m`` further inward (−X_h),
-    the lowest rim point of either hull peg ``gap_m`` above the top face. This is the cell's
-    rough pre-positioning; the controller sees none of it.
-    """
-    ep = equivalent_plane(peg_set)
-    s, l = ep.half_spacing_m, peg_set.peg_length_m
-    r, R = peg_set.peg_radius_m, peg_set.hole_radius_m
-    R_err = roty(tilt_rad) @ rotx(rot_x_rad) @ rotz(rot_z_rad)
-    x0 = l * math.sin(tilt_rad) - (R - r * math.cos(tilt_rad)) - inward_m
-    phi = np.linspace(0.0, 2.0 * math.pi, 361)
-    z_low = math.inf
-    for y in (-s, s):
-        tip = R_err @ np.array([0.0, y, -l])
-        rim = tip + r * (np.outer(np.cos(phi), R_err[:, 0]) + np.outer(np.sin(phi), R_err[:, 1]))
-        z_low = min(z_low, float(rim[:, 2].min()))
-    return (x0, 0.0, -z_low + gap_m)
 
 
 def out_of_plane_angles_rad(R_h_p: np.ndarray) -> tuple[float, float, float]:
@@ -255,23 +196,26 @@ def stage1_trial(spec: dict[str, Any]) -> dict[str, Any]:
     peg_set = sim.peg_set
     cfg = ContactAdjustmentConfig(**spec.get("controller", {}))
     criteria = Stage1Criteria(**spec.get("criteria", {}))
-    th, ex, ez = (math.radians(spec[k]) for k in ("tilt_deg", "rot_x_deg", "rot_z_deg"))
+    belief = CellBelief(**spec["belief"])
+    th, ex, ez, yaw = (
+        math.radians(spec[k]) for k in ("tilt_deg", "rot_x_deg", "rot_z_deg", "yaw_deg")
+    )
+    # the truth (for the simulator) and the start, which comes from the belief alone
     dev = InitialDeviation(
         grasp_tilt_rad=th,
         grasp_rot_x_rad=ex,
         grasp_rot_z_rad=ez,
         hole_offset_h_m=(spec["offset_x_mm"] * 1e-3, spec["offset_y_mm"] * 1e-3, 0.0),
-        start_h_m=start_position_h_m(
-            peg_set,
-            th,
-            ex,
-            ez,
-            spec["start_gap_mm"] * 1e-3,
-            inward_m=float(spec.get("start_inward_mm", 0.0)) * 1e-3,
-        ),
+        hole_rot_h_rad=(0.0, 0.0, yaw),
+        start_h_m=start_position_h_m(peg_set, belief),
     )
     pair = sim.info.pair
-    ctl = ContactAdjustmentController(cfg, sim.info.T_world_h)
+    ctl = ContactAdjustmentController(
+        cfg,
+        sim.info.T_world_h,
+        prior=belief.stage1_prior(peg_set),
+        search=SearchConfig(**spec.get("search", {})),
+    )
     obs = sim.reset(int(spec["seed"]), dev)
     ctl.reset(obs)
     trace_every = int(spec.get("trace_every", 0))
@@ -314,6 +258,8 @@ def stage1_trial(spec: dict[str, Any]) -> dict[str, Any]:
             trace["ang_z"].append(math.degrees(c))
             trace["lat"].append(float(gt.T_h_p[1, 3]) * 1e3)
             trace["phase"].append(float(list(Phase).index(ctl.phase)))
+        if ctl.failed:
+            break
         if ctl.reached and verdict is None:
             verdict = check_truth(sim.ground_truth(with_contacts=True), peg_set, pair, criteria)
         if ctl.reached and ctl.t_reached_s is not None and obs.t_s >= ctl.t_reached_s + post_hold_s:
@@ -329,6 +275,8 @@ def stage1_trial(spec: dict[str, Any]) -> dict[str, Any]:
         reason = f"sim_{outcome.kind.value}"
         if reason not in REASONS:
             reason = "sim_other"
+    elif ctl.failure is not None:
+        reason = ctl.failure
     elif not ctl.reached:
         reason = "not_declared"
     elif verdict is not None and not verdict.ok:
@@ -344,6 +292,7 @@ def stage1_trial(spec: dict[str, Any]) -> dict[str, Any]:
         "rot_z_deg": spec["rot_z_deg"],
         "offset_x_mm": spec["offset_x_mm"],
         "offset_y_mm": spec["offset_y_mm"],
+        "yaw_deg": spec["yaw_deg"],
         "reason": reason,
         "success": reason == "ok",
         "declared": bool(ctl.reached),
@@ -357,6 +306,9 @@ def stage1_trial(spec: dict[str, Any]) -> dict[str, Any]:
         "first_contact_hull_pegs": first_contact,
         "phase_log": [[round(a, 3), b] for a, b in ctl.phase_log],
         "probe_cycles": ctl.n_probe_cycles,
+        "search_time_s": ctl.search_time_s,
+        "searches": ctl.searches,
+        "reaimed": bool(np.linalg.norm(ctl.reaim_shift_pbar_m) > 0.0),
         "probe_excursions": [float(v) for v in ctl.probe_excursions],
         "probe_drift": [float(v) for v in ctl.probe_drift],
         "peak_force_n": peak_f,
@@ -376,10 +328,12 @@ def stage1_trial(spec: dict[str, Any]) -> dict[str, Any]:
 # -- the protocol ------------------------------------------------------------------------------
 
 
-def check_tilt_range(peg_set: PegHoleSet, ranges: Stage1Ranges, margin_m: float = 1e-3) -> None:
+def check_tilt_range(
+    peg_set: PegHoleSet, tilt_deg: tuple[float, float], margin_m: float = 1e-3
+) -> None:
     """Refuse a tilt range in which the peg plate would meet the hole plate before the pegs
     reach the constrained state (:func:`multipih.geometry.derived.peg_plate_height_m`)."""
-    lo, hi = ranges.tilt_deg
+    lo, hi = tilt_deg
     for th in np.linspace(lo, hi, 41):
         if th <= 0.0:
             continue
@@ -389,7 +343,7 @@ def check_tilt_range(peg_set: PegHoleSet, ranges: Stage1Ranges, margin_m: float 
                 f"tilt_deg: expected a range in which set {peg_set.name!r} clears the hole plate "
                 f"by >= {margin_m * 1e3:g} mm in the constrained state; at {th:.1f} deg its peg "
                 f"plate is {h * 1e3:.2f} mm above the top face (smaller tilts, or a smaller "
-                f"peg_plate_radius_mm), got {ranges.tilt_deg}"
+                f"peg_plate_radius_mm), got {tilt_deg}"
             )
 
 
@@ -398,36 +352,44 @@ def draw_specs(
     n_trials: int,
     seed: int,
     drive: str,
-    ranges: Stage1Ranges,
+    spread: TruthSpread,
     *,
+    belief: CellBelief | None = None,
     noise: bool = True,
     controller: dict[str, Any] | None = None,
+    search: dict[str, Any] | None = None,
     budget_s: float = 45.0,
     n_traced: int = 4,
 ) -> list[dict[str, Any]]:
-    """Trial specs with initial conditions drawn uniformly from ``ranges``."""
+    """Trial specs: the cell's belief (default :meth:`CellBelief.for_set` with ``spread``) and
+    the truth drawn around it with ``spread`` (:func:`multipih.scenario.draw_truth`)."""
     if n_trials < 1:
         raise ConfigError(f"n_trials: expected >= 1, got {n_trials}")
-    check_tilt_range(load_set(set_name), ranges)
+    peg_set = load_set(set_name)
+    belief = belief or CellBelief.for_set(peg_set, spread)
+    th0 = belief.grasp_tilt_deg
+    check_tilt_range(peg_set, (th0 - spread.tilt_deg, th0 + spread.tilt_deg))
     rng = np.random.default_rng(seed)
     specs = []
     for i in range(n_trials):
-        lo, hi = ranges.tilt_deg
+        trial_seed = int(rng.integers(0, 2**31 - 1))
+        truth = draw_truth(belief, spread, rng)
         specs.append(
             {
                 "id": f"{set_name}-{drive}-{i:04d}",
                 "set": set_name,
                 "drive": drive,
                 "noise": noise,
-                "seed": int(rng.integers(0, 2**31 - 1)),
-                "tilt_deg": float(rng.uniform(lo, hi)),
-                "rot_x_deg": float(rng.uniform(-ranges.rot_x_deg, ranges.rot_x_deg)),
-                "rot_z_deg": float(rng.uniform(-ranges.rot_z_deg, ranges.rot_z_deg)),
-                "offset_x_mm": float(rng.uniform(-ranges.offset_mm, ranges.offset_mm)),
-                "offset_y_mm": float(rng.uniform(-ranges.offset_mm, ranges.offset_mm)),
-                "start_gap_mm": ranges.start_gap_mm,
-                "start_inward_mm": ranges.start_inward_mm,
+                "seed": trial_seed,
+                "tilt_deg": math.degrees(truth.grasp_tilt_rad),
+                "rot_x_deg": math.degrees(truth.grasp_rot_x_rad),
+                "rot_z_deg": math.degrees(truth.grasp_rot_z_rad),
+                "offset_x_mm": truth.hole_offset_h_m[0] * 1e3,
+                "offset_y_mm": truth.hole_offset_h_m[1] * 1e3,
+                "yaw_deg": math.degrees(truth.hole_rot_h_rad[2]),
+                "belief": asdict(belief),
                 "controller": dict(controller or {}),
+                "search": dict(search or {}),
                 "budget_s": budget_s,
                 "time_limit_s": budget_s + 5.0,
                 "trace_every": 10 if i < n_traced else 0,
@@ -458,7 +420,13 @@ def summarise(results: list[dict[str, Any]]) -> dict[str, Any]:
         else:
             agree += int(not truth_final)
     single = [r for r in results if r.get("first_contact_hull_pegs") == 1]
+    search_t = np.array([r.get("search_time_s", 0.0) for r in ok], dtype=float)
+    dropped = [r for r in results if any(e.get("dropped") for e in r.get("searches", []))]
     return {
+        "search_time_mean_s": float(search_t.mean()) if len(search_t) else None,
+        "search_share": float(search_t.sum() / times.sum()) if len(times) and times.sum() else None,
+        "n_landed_on_face": len(dropped),
+        "n_landed_on_face_success": sum(1 for r in dropped if r.get("reason") == "ok"),
         "n_trials": n,
         "success_rate": len(ok) / n if n else float("nan"),
         "n_success": len(ok),
@@ -490,8 +458,12 @@ _CSV_FIELDS = (
     "rot_z_deg",
     "offset_x_mm",
     "offset_y_mm",
+    "yaw_deg",
     "first_contact_hull_pegs",
     "t_contact_s",
+    "search_time_s",
+    "search_status",
+    "search_dropped",
     "t_reached_s",
     "gt_first_ok_s",
     "peak_force_n",
@@ -520,6 +492,9 @@ def _csv_row(r: dict[str, Any]) -> dict[str, Any]:
     row["decl_n1"] = "/".join(str(v) for v in d.get("n1", ()))
     row["decl_n2"] = "/".join(str(v) for v in d.get("n2", ()))
     row["decl_why"] = d.get("why", "")
+    srch = r.get("searches") or []
+    row["search_status"] = "/".join(str(e.get("status")) for e in srch)
+    row["search_dropped"] = any(bool(e.get("dropped")) for e in srch)
     f = r.get("final") or {}
     row["final_ok"] = f.get("ok", "")
     row["final_why"] = f.get("why", "")
@@ -556,6 +531,10 @@ def write_outputs(out: Path, results: list[dict[str, Any]], meta: dict[str, Any]
         "time_std_s",
         "time_min_s",
         "time_max_s",
+        "search_time_mean_s",
+        "search_share",
+        "n_landed_on_face",
+        "n_landed_on_face_success",
         "peak_force_n",
         "peak_force_true_n",
         "single_peg_first_contact",
@@ -630,6 +609,37 @@ def plot_traces(path: Path, results: list[dict[str, Any]]) -> None:
 # -- CLI ---------------------------------------------------------------------------------------
 
 
+def add_spread_arguments(parser: argparse.ArgumentParser) -> None:
+    """The honest protocol's flags (shared by ``experiment stage1`` and ``pipeline``)."""
+    d = TruthSpread()
+    parser.add_argument(
+        "--tilt-spread",
+        type=float,
+        default=d.tilt_deg,
+        help=f"δ: true θ = θ₀ + U(−δ, δ), θ₀ the middle of the set's range [deg] "
+        f"(default {d.tilt_deg:g})",
+    )
+    parser.add_argument(
+        "--scenario",
+        default=None,
+        choices=list(SEED004_SCENARIOS),
+        help="one of seed 004's hole-pose scenarios instead of the honest ±2 mm, ±3° "
+        "(default none)",
+    )
+    parser.add_argument(
+        "--search",
+        default="directed",
+        choices=list(PATTERNS),
+        help="stage 1's top-face search pattern (default directed; spiral = seed 004's baseline)",
+    )
+
+
+def spread_from_args(args: argparse.Namespace) -> TruthSpread:
+    if args.scenario is not None:
+        return seed004_spread(args.scenario, tilt_deg=args.tilt_spread)
+    return TruthSpread(tilt_deg=args.tilt_spread)
+
+
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--set", default="Q1", help="Q1, Q2, Q3 or a spec .toml (default Q1)")
     parser.add_argument("--trials", type=int, default=100, help="trials (default 100)")
@@ -646,20 +656,24 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         default="{}",
         help="JSON overrides of ContactAdjustmentConfig fields (default none)",
     )
+    add_spread_arguments(parser)
 
 
 def run(args: argparse.Namespace) -> int:
-    ranges = Stage1Ranges()
+    spread = spread_from_args(args)
     controller = json.loads(args.controller)
     ContactAdjustmentConfig(**controller)  # validate before starting workers
+    search = {"pattern": args.search}
+    SearchConfig(**search)
     specs = draw_specs(
         args.set,
         args.trials,
         args.seed,
         args.drive,
-        ranges,
+        spread,
         noise=not args.ideal_sensor,
         controller=controller,
+        search=search,
         budget_s=args.budget,
     )
     out = Path(args.out)
@@ -672,9 +686,13 @@ def run(args: argparse.Namespace) -> int:
         "drive": args.drive,
         "seed": args.seed,
         "sensor": "ideal" if args.ideal_sensor else "SensorConfig()",
-        "ranges": asdict(ranges),
+        "spread": asdict(spread),
+        "scenario": args.scenario or "honest",
+        "belief": specs[0]["belief"],
+        "search": asdict(SearchConfig(**search)),
         "criteria": asdict(Stage1Criteria()),
         "controller": asdict(ContactAdjustmentConfig(**controller)),
+        "budget_s": args.budget,
         "wall_s": time.perf_counter() - t0,
     }
     summary = write_outputs(out, results, meta)
@@ -688,6 +706,7 @@ def run(args: argparse.Namespace) -> int:
                     "false_reached_rate",
                     "declaration_agreement_rate",
                     "time_mean_s",
+                    "search_time_mean_s",
                     "peak_force_n",
                     "reasons",
                 )
