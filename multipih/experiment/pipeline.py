@@ -22,7 +22,7 @@ from typing import Any
 import numpy as np
 
 from multipih.experiment.episode import Episode, EpisodeRecorder
-from multipih.experiment.runner import run_trials
+from multipih.experiment.runner import add_force_new_argument, run_trials
 from multipih.experiment.skills import load_skill, skill_available
 from multipih.experiment.stage1 import (
     Stage1Criteria,
@@ -258,6 +258,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
         help="give the holes this 45° entry chamfer instead of the spec's (Table III used 0.5)",
     )
     add_spread_arguments(p)
+    add_force_new_argument(p)
 
 
 def run(args: argparse.Namespace) -> int:
@@ -280,7 +281,24 @@ def run(args: argparse.Namespace) -> int:
         for s in args.sets
     ]
     t0 = time.perf_counter()
-    rows = run_trials(pipeline_trial, specs, out, processes=args.processes, label="pipeline")
+    settings = {
+        "experiment": "pipeline",
+        "drive": args.drive,
+        "seed": args.seed,
+        "chamfer_mm": args.chamfer_mm,
+        "spread": asdict(spread),
+        "scenario": args.scenario or "honest",
+        "search": args.search,
+    }
+    rows = run_trials(
+        pipeline_trial,
+        specs,
+        out,
+        processes=args.processes,
+        label="pipeline",
+        settings=settings,
+        force_new=getattr(args, "force_new", False),
+    )
     summary = summarise(rows, args.sets)
     summary["_run"] = {
         "wall_s": time.perf_counter() - t0,
@@ -360,8 +378,8 @@ def write_tables(out: Path, rows: list[dict[str, Any]], summary: dict[str, Any])
         for r in rows:
             w.writerow({k: r.get(k, "") for k in keys})
     lines = [
-        "| set | SR | cycle time mean ± std (min) [s] | stage 1 | stage 2 | stage 3 "
-        "| of which search | θ MAE (max) [°] | false reached | failures |",
+        "| set | SR | cycle time mean ± std (min) [s] | stage 1 | of which search | stage 2 "
+        "| stage 3 | θ MAE (max) [°] | false reached | failures |",
         "|---|---|---|---|---|---|---|---|---|---|",
     ]
     for s, e in summary.items():
@@ -370,8 +388,8 @@ def write_tables(out: Path, rows: list[dict[str, Any]], summary: dict[str, Any])
         lines.append(
             f"| {s} | {e['successes']}/{e['trials']} | {e['cycle_time_mean_s']:.2f} ± "
             f"{e['cycle_time_std_s']:.2f} ({e['cycle_time_min_s']:.2f}) | "
-            f"{e['stage1_time_mean_s']:.2f} | {e['stage2_time_mean_s']:.2f} | "
-            f"{e['stage3_time_mean_s']:.2f} | {e.get('search_time_mean_s', float('nan')):.2f} | "
+            f"{e['stage1_time_mean_s']:.2f} | {e.get('search_time_mean_s', float('nan')):.2f} | "
+            f"{e['stage2_time_mean_s']:.2f} | {e['stage3_time_mean_s']:.2f} | "
             f"{e['theta_mae_deg']:.2f} ({e['theta_max_deg']:.2f}) | {e.get('false_reached', 0)} | "
             f"{'; '.join(f'{k} ×{v}' for k, v in e['failures'].items()) or '—'} |"
         )

@@ -27,6 +27,97 @@ from multipih.exceptions import ConfigError, DataFormatError
 
 TrialFn = Callable[[dict[str, Any]], dict[str, Any]]
 RESULTS = "results.jsonl"
+SETTINGS = "settings.json"
+
+
+def _normal(settings: dict[str, Any]) -> dict[str, Any]:
+    out = json.loads(json.dumps(settings, sort_keys=True, default=_json_default))
+    if not isinstance(out, dict):
+        raise ConfigError(f"settings: expected a dict, got {type(settings).__name__}")
+    return out
+
+
+def settings_hash(settings: dict[str, Any]) -> str:
+    """A short hash of the settings (sorted JSON)."""
+    import hashlib
+
+    text = json.dumps(_normal(settings), sort_keys=True)
+    return hashlib.sha256(text.encode("utf-8")).hexdigest()[:16]
+
+
+def add_force_new_argument(parser: Any) -> None:
+    """The ``--force-new`` flag every experiment has (see :func:`check_settings`)."""
+    parser.add_argument(
+        "--force-new",
+        action="store_true",
+        help="start over in an output folder made with other settings (old files kept aside)",
+    )
+
+
+#: argparse fields that never change a trial's result: where it goes, how fast, how many
+_NOT_SETTINGS = ("out", "processes", "trials", "force_new", "func", "command", "experiment")
+
+
+def settings_from_args(args: Any, exclude: tuple[str, ...] = ()) -> dict[str, Any]:
+    """The settings of a run from its parsed arguments (paths as text), without the fields
+    that do not change results (output folder, process count, trial count)."""
+    out: dict[str, Any] = {}
+    for k, v in sorted(vars(args).items()):
+        if k in _NOT_SETTINGS or k in exclude or callable(v):
+            continue
+        out[k] = str(v) if isinstance(v, Path) else v
+    return out
+
+
+def check_settings(
+    out_dir: str | Path, settings: dict[str, Any], *, force_new: bool = False
+) -> None:
+    """Refuse to resume a folder made with other settings; record them in a fresh one.
+
+    A folder with results but no ``settings.json`` was made by an older multipih and is refused
+    too (its settings are unknown). ``force_new`` moves the old results and settings aside
+    (``results.<time>.jsonl``) and starts over.
+    """
+    out = Path(out_dir)
+    if out.exists() and not out.is_dir():
+        raise ConfigError(f"out: expected a folder, got the file {str(out)!r}")
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise ConfigError(f"out: cannot create the folder {str(out)!r}: {exc}") from None
+    now = _normal(settings)
+    f, res = out / SETTINGS, out / RESULTS
+    if force_new:
+        stamp = time.strftime("%Y%m%dT%H%M%S")
+        for p in (f, res):
+            if p.exists():
+                p.rename(p.with_name(f"{p.stem}.{stamp}{p.suffix}"))
+    if f.is_file():
+        try:
+            old = json.loads(f.read_text(encoding="utf-8")).get("settings", {})
+        except (json.JSONDecodeError, UnicodeDecodeError, AttributeError):
+            raise DataFormatError(f"{f}: not a settings file") from None
+        if old != now:
+            keys = sorted(set(old) | set(now))
+            diff = [
+                f"{k}: stored {old.get(k)!r}, now {now.get(k)!r}"
+                for k in keys
+                if old.get(k) != now.get(k)
+            ]
+            raise ConfigError(
+                f"{out}: made with other settings ({'; '.join(diff)}); resume with the same "
+                "settings, choose a fresh --out, or pass --force-new to start over"
+            )
+        return
+    if res.is_file() and res.stat().st_size > 0:
+        raise ConfigError(
+            f"{out}: has results but no {SETTINGS} (made by an older version): their settings "
+            "are unknown; choose a fresh --out or pass --force-new to start over"
+        )
+    f.write_text(
+        json.dumps({"settings": now, "hash": settings_hash(now)}, indent=1, sort_keys=True) + "\n",
+        encoding="utf-8",
+    )
 
 
 def load_results(out_dir: str | Path) -> dict[str, dict[str, Any]]:
@@ -107,6 +198,8 @@ def run_trials(
     *,
     processes: int | None = None,
     label: str = "trials",
+    settings: dict[str, Any] | None = None,
+    force_new: bool = False,
 ) -> list[dict[str, Any]]:
     """Run every trial not yet in ``out_dir/results.jsonl``; return all results in spec order.
 
@@ -116,6 +209,9 @@ def run_trials(
         out_dir: output folder (created).
         processes: worker processes; ``None`` = all cores, 1 = in this process.
         label: progress label.
+        settings: what the trials' results depend on besides their ids (the protocol's settings);
+            stored in ``settings.json`` and compared on resume (:func:`check_settings`).
+        force_new: start over in a folder made with other settings (the old files kept aside).
     """
     specs = list(specs)
     ids = [str(s.get("id", "")) for s in specs]
@@ -124,8 +220,17 @@ def run_trials(
     if len(set(ids)) != len(ids):
         dup = sorted({i for i in ids if ids.count(i) > 1})
         raise ConfigError(f"specs: trial ids must be unique, repeated: {dup[:5]}")
+    if processes is not None and (isinstance(processes, bool) or processes < 1):
+        raise ConfigError(f"processes: expected an int >= 1, got {processes!r}")
     out = Path(out_dir)
-    out.mkdir(parents=True, exist_ok=True)
+    if settings is not None:
+        check_settings(out, settings, force_new=force_new)
+    elif out.exists() and not out.is_dir():
+        raise ConfigError(f"out: expected a folder, got the file {str(out)!r}")
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise ConfigError(f"out: cannot create the folder {str(out)!r}: {exc}") from None
     path = out / RESULTS
     _repair(path)
     done = load_results(out)

@@ -46,7 +46,7 @@ from multipih.experiment.demonstrations import (
     stage3_start,
     used_demos,
 )
-from multipih.experiment.runner import run_trials
+from multipih.experiment.runner import add_force_new_argument, run_trials, settings_from_args
 from multipih.geometry import PegHoleSet, load_set
 from multipih.learning import (
     GMR,
@@ -105,6 +105,7 @@ GROUPING = GroupingConfig(standardize=True, weight_by_prior=True)
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
+    add_force_new_argument(parser)
     parser.add_argument("--sets", nargs="+", default=["Q1", "Q2", "Q3"])
     parser.add_argument("--methods", nargs="+", default=list(METHODS), choices=list(METHODS))
     parser.add_argument("--trials", type=int, default=40)
@@ -560,7 +561,15 @@ def run(args: argparse.Namespace) -> int:
             set_name, list(args.methods), args.trials, info["model"], info["S"], args
         )
     t_fit = time.perf_counter() - t0
-    results = run_trials(trial, specs, out, processes=args.processes, label="table3")
+    results = run_trials(
+        trial,
+        specs,
+        out,
+        processes=args.processes,
+        label="table3",
+        settings={"experiment": "table3", **settings_from_args(args)},
+        force_new=getattr(args, "force_new", False),
+    )
     rows = summarise(results)
     meta = {
         "drive": args.drive,

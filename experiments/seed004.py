@@ -1,0 +1,185 @@
+"""Seed 004's seven robustness scenarios for the whole strategy, in the form of its Table 2.
+
+Each scenario perturbs the hole plate's pose (seed 004, Section 3.2: no noise; ±2 mm and ±5 mm in
+x and y; ±3° and ±7° about the hole axis; ±2 mm ±3° and ±5 mm ±7°), on top of the honest
+protocol's grasp errors (θ = θ₀ ± δ, out-of-plane ±2°; multipih.scenario). The cell's belief is
+specified to the scenario's tolerances. One ``multipih experiment pipeline`` run per set and
+scenario, in ``<out>/<set>/<scenario>/`` (resumable: rerun the same command to continue; a
+larger ``--trials`` extends a finished run), then ``<out>/table.md`` and ``table.csv`` beside
+SAC-SV's numbers (the paper's best method).
+
+    python experiments/seed004.py --sets Q1 Q2 Q3 --trials 40 [--trials-Q1 100] [--table-only]
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import json
+import platform
+import time
+from importlib.metadata import version
+from pathlib import Path
+
+from multipih.experiment import pipeline
+from multipih.experiment.episode import git_revision
+from multipih.scenario import SEED004_SAC_SV_SR, SEED004_SCENARIOS
+
+ROOT = Path(__file__).resolve().parent.parent
+#: SAC-SV's assembly times in seed 004's Table 2 [s] (mean, std), a 4-lead THT part
+SAC_SV_TIME = {
+    "none": (1.90, 0.19),
+    "pos2": (1.79, 0.22),
+    "pos5": (3.45, 1.44),
+    "rot3": (1.95, 0.21),
+    "rot7": (2.52, 0.78),
+    "pos2rot3": (2.07, 0.32),
+    "pos5rot7": (4.16, 1.49),
+}
+LABELS = {
+    "none": "no noise",
+    "pos2": "±2 mm",
+    "pos5": "±5 mm",
+    "rot3": "±3°",
+    "rot7": "±7°",
+    "pos2rot3": "±2 mm ±3°",
+    "pos5rot7": "±5 mm ±7°",
+}
+
+
+def run_one(out: Path, set_name: str, scenario: str, trials: int, args: argparse.Namespace) -> None:
+    ns = argparse.Namespace(
+        sets=[set_name],
+        trials=trials,
+        out=str(out),
+        drive="ur5e",
+        processes=args.processes,
+        seed=args.seed,
+        no_episodes=True,
+        chamfer_mm=None,
+        tilt_spread=args.tilt_spread,
+        scenario=scenario,
+        search=args.search,
+    )
+    pipeline.run(ns)
+
+
+def write_table(root: Path, sets: list[str]) -> str:
+    rows = []
+    for s in sets:
+        for scn in SEED004_SCENARIOS:
+            f = root / s / scn / "summary.json"
+            if not f.is_file():
+                continue
+            e = json.loads(f.read_text())[s]
+            run = json.loads(f.read_text()).get("_run", {})
+            rows.append({"set": s, "scenario": scn, **e, "wall_s": run.get("wall_s")})
+    with (root / "table.csv").open("w", newline="", encoding="utf-8") as fh:
+        keys = [
+            "set",
+            "scenario",
+            "trials",
+            "successes",
+            "success_rate",
+            "cycle_time_mean_s",
+            "cycle_time_std_s",
+            "stage1_time_mean_s",
+            "search_time_mean_s",
+            "false_reached",
+            "stage1_force_limit",
+            "theta_mae_deg",
+        ]
+        w = csv.DictWriter(fh, fieldnames=keys, extrasaction="ignore")
+        w.writeheader()
+        for r in rows:
+            w.writerow(r)
+    head = "| | " + " | ".join(LABELS[k] for k in SEED004_SCENARIOS) + " |"
+    sep = "|---" * (len(SEED004_SCENARIOS) + 1) + "|"
+    lines = ["**Success rate**", "", head, sep]
+    by = {(r["set"], r["scenario"]): r for r in rows}
+    for s in sets:
+        cells = []
+        for scn in SEED004_SCENARIOS:
+            r = by.get((s, scn))
+            cells.append(
+                f"{100 * r['success_rate']:.0f} % ({r['successes']}/{r['trials']})" if r else "—"
+            )
+        lines.append(f"| multipih, {s} | " + " | ".join(cells) + " |")
+    lines.append(
+        "| SAC-SV (seed 004) | "
+        + " | ".join(f"{SEED004_SAC_SV_SR[k]} %" for k in SEED004_SCENARIOS)
+        + " |"
+    )
+    lines += ["", "**Time, mean ± std of the successes [s]**", "", head, sep]
+    for s in sets:
+        cells = []
+        for scn in SEED004_SCENARIOS:
+            r = by.get((s, scn))
+            cells.append(
+                f"{r['cycle_time_mean_s']:.1f} ± {r['cycle_time_std_s']:.1f}" if r else "—"
+            )
+        lines.append(f"| multipih, {s}: whole cycle | " + " | ".join(cells) + " |")
+        cells = []
+        for scn in SEED004_SCENARIOS:
+            r = by.get((s, scn))
+            cells.append(
+                f"{r['stage1_time_mean_s']:.1f} ({r['search_time_mean_s']:.1f})" if r else "—"
+            )
+        lines.append(f"| multipih, {s}: stage 1 (search) | " + " | ".join(cells) + " |")
+    lines.append(
+        "| SAC-SV (seed 004) | "
+        + " | ".join(f"{m:.2f} ± {sd:.2f}" for m, sd in (SAC_SV_TIME[k] for k in SEED004_SCENARIOS))
+        + " |"
+    )
+    lines += ["", '**Safety**: false "reached" / stage-1 force-limit stops', "", head, sep]
+    for s in sets:
+        cells = []
+        for scn in SEED004_SCENARIOS:
+            r = by.get((s, scn))
+            cells.append(f"{r['false_reached']} / {r['stage1_force_limit']}" if r else "—")
+        lines.append(f"| multipih, {s} | " + " | ".join(cells) + " |")
+    fails = []
+    for r in rows:
+        for k, v in r.get("failures", {}).items():
+            fails.append(f"- {r['set']} {LABELS[r['scenario']]}: {k} ×{v}")
+    lines += ["", "Failures:", "", *(fails or ["- none"]), ""]
+    text = "\n".join(lines)
+    (root / "table.md").write_text(text, encoding="utf-8")
+    return text
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
+    ap.add_argument("--sets", nargs="+", default=["Q1", "Q2", "Q3"], help="default Q1 Q2 Q3")
+    ap.add_argument("--trials", type=int, default=40, help="episodes per set and scenario")
+    ap.add_argument("--trials-Q1", type=int, default=None, help="Q1's count (default --trials)")
+    ap.add_argument("--scenarios", nargs="+", default=list(SEED004_SCENARIOS), help="default all")
+    ap.add_argument("--out", default=str(ROOT / "results" / "seed004"), help="output folder")
+    ap.add_argument("--processes", type=int, default=2, help="worker processes (default 2)")
+    ap.add_argument("--seed", type=int, default=4000, help="first seed (default 4000)")
+    ap.add_argument("--tilt-spread", type=float, default=10.0, help="δ [deg] (default 10)")
+    ap.add_argument("--search", default="directed", help="stage 1's search (default directed)")
+    ap.add_argument("--table-only", action="store_true", help="only rewrite the table")
+    args = ap.parse_args()
+    root = Path(args.out)
+    t0 = time.perf_counter()
+    if not args.table_only:
+        for s in args.sets:
+            n = args.trials_Q1 if (s == "Q1" and args.trials_Q1) else args.trials
+            for scn in args.scenarios:
+                run_one(root / s / scn, s, scn, n, args)
+    text = write_table(root, args.sets)
+    meta = {
+        "command": "python experiments/seed004.py "
+        + " ".join(f"--{k.replace('_', '-')} {v}" for k, v in vars(args).items() if v),
+        "revision": git_revision(),
+        "wall_s_this_call": time.perf_counter() - t0,
+        "machine": f"{platform.machine()}, {platform.python_version()}",
+        "versions": {p: version(p) for p in ("mujoco", "numpy", "scipy", "pin")},
+    }
+    (root / "run.json").write_text(json.dumps(meta, indent=1), encoding="utf-8")
+    print(text)
+
+
+if __name__ == "__main__":
+    main()
