@@ -72,8 +72,9 @@ def write_table(root: Path, sets: list[str]) -> str:
             if not f.is_file():
                 continue
             e = json.loads(f.read_text())[s]
-            run = json.loads(f.read_text()).get("_run", {})
-            rows.append({"set": s, "scenario": scn, **e, "wall_s": run.get("wall_s")})
+            jl = (root / s / scn / "results.jsonl").read_text().splitlines()
+            wall = sum(float(json.loads(x).get("wall_s", 0.0)) for x in jl if x.strip())
+            rows.append({"set": s, "scenario": scn, **e, "trial_wall_s_sum": wall})
     with (root / "table.csv").open("w", newline="", encoding="utf-8") as fh:
         keys = [
             "set",
@@ -88,6 +89,7 @@ def write_table(root: Path, sets: list[str]) -> str:
             "false_reached",
             "stage1_force_limit",
             "theta_mae_deg",
+            "trial_wall_s_sum",
         ]
         w = csv.DictWriter(fh, fieldnames=keys, extrasaction="ignore")
         w.writeheader()

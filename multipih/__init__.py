@@ -25,6 +25,7 @@ from multipih.exceptions import (
     ModelBuildError,
     MultipihError,
     NotFittedError,
+    SensorError,
     SpecError,
 )
 
@@ -37,6 +38,7 @@ __all__ = [
     "ModelBuildError",
     "MultipihError",
     "NotFittedError",
+    "SensorError",
     "SpecError",
     "__version__",
 ]

@@ -32,9 +32,10 @@ def _validate_sim(args: argparse.Namespace) -> int:
 
 
 def _generate_models(args: argparse.Namespace) -> int:
+    from multipih._validate import writable_dir
     from multipih.model.generate import generate_models
 
-    written = generate_models(args.out)
+    written = generate_models(writable_dir("--out", args.out))
     for p in written:
         print(p)
     return 0

@@ -69,6 +69,11 @@ class _Progress:
 
 
 def run(args: argparse.Namespace) -> int:
+    from multipih._validate import check_seed, writable_dir
+
+    # the arguments first: nothing runs (minutes of episode) before a bad one is refused
+    check_seed("--seed", args.seed)
+    writable_dir("--out", args.out)
     peg_set = load_set(args.set)
     sim = Sim(peg_set, SceneConfig(drive=args.drive), SimConfig(time_limit_s=240.0), SensorConfig())
     scn = draw_scenario(peg_set, np.random.default_rng(args.seed))

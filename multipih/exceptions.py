@@ -22,6 +22,13 @@ class ConfigError(MultipihError, ValueError):
     """A configuration dataclass got an invalid value."""
 
 
+class SensorError(MultipihError, ValueError):
+    """A measurement is unusable: a non-finite (NaN/inf) or wrongly shaped F/T reading.
+
+    Not a :class:`ConfigError`: nothing the user configured is wrong, the data is.
+    """
+
+
 class CommandError(MultipihError, ValueError):
     """A command given to the simulator has the wrong shape, type or a non-finite value."""
 

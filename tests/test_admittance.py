@@ -7,13 +7,20 @@ import math
 import numpy as np
 import pytest
 
-from multipih.control.admittance import AdmittanceConfig, AdmittanceController
-from multipih.exceptions import ConfigError
+from multipih.control.admittance import (
+    MAX_VEL_LIN_M_S,
+    MAX_VEL_ROT_RAD_S,
+    AdmittanceConfig,
+    AdmittanceController,
+)
+from multipih.exceptions import ConfigError, SensorError
 from multipih.sim.types import PoseIncrement
 
 # seed 004's gains
 M4 = (3.0, 3.0, 3.0, 0.04, 0.04, 0.04)
 K4 = (1000.0, 1000.0, 1000.0, 20.0, 20.0, 20.0)
+# the largest velocity limits accepted: far above what these tests reach
+VMAX = (MAX_VEL_LIN_M_S,) * 3 + (MAX_VEL_ROT_RAD_S,) * 3
 
 
 def _second_order_step(m: float, d: float, k: float, e0: float, t: np.ndarray) -> np.ndarray:
@@ -46,7 +53,7 @@ def _run(ctl: AdmittanceController, wrench: np.ndarray, n: int) -> np.ndarray:
 def test_step_response_matches_the_configured_mass_damping_stiffness(zeta: float) -> None:
     """A constant wrench error moves every axis like the analytic 2nd-order solution."""
     cfg = AdmittanceConfig(
-        mass=M4, stiffness=K4, damping_ratio=zeta, max_vel=10.0, max_wrench_error=1e3
+        mass=M4, stiffness=K4, damping_ratio=zeta, max_vel=VMAX, max_wrench_error=1e3
     )
     ctl = AdmittanceController(cfg)
     e = np.array([5.0, -2.0, 1.0, 0.1, -0.05, 0.02])  # [N, N·m]
@@ -143,7 +150,7 @@ def test_a_config_just_inside_the_bound_stays_bounded() -> None:
     dt = 0.002
     m, d = 1.0, 800.0  # (D/M)·dt = 1.6
     k = 0.85 * (4 - 2 * 1.6) / dt**2 * m  # 85 % of the exact bound on K
-    ctl = AdmittanceController(AdmittanceConfig(mass=m, stiffness=k, damping=d, max_vel=1e9))
+    ctl = AdmittanceController(AdmittanceConfig(mass=m, stiffness=k, damping=d, max_vel=VMAX))
     xs = _run(ctl, np.ones(6), 5000)
     assert np.all(np.isfinite(xs)) and np.max(np.abs(xs)) < 10.0 / k
 
@@ -171,9 +178,9 @@ def test_bad_config_names_the_field_and_the_value(kwargs: dict, match: str) -> N
 
 def test_bad_readings_are_refused() -> None:
     ctl = AdmittanceController()
-    with pytest.raises(ConfigError, match=r"wrench: expected shape \(6,\)"):
+    with pytest.raises(SensorError, match=r"wrench: expected shape \(6,\)"):
         ctl.velocity(np.zeros(3))
-    with pytest.raises(ConfigError, match="wrench: expected finite"):
+    with pytest.raises(SensorError, match="wrench: expected finite"):
         ctl.velocity(np.array([0, 0, np.nan, 0, 0, 0]))
     with pytest.raises(ConfigError, match="config: expected AdmittanceConfig"):
         AdmittanceController({"mass": 1.0})  # type: ignore[arg-type]

@@ -46,7 +46,7 @@ def test_force_new_starts_over_and_keeps_the_old_files(tmp_path) -> None:
 def test_a_folder_without_settings_is_refused(tmp_path) -> None:
     out = tmp_path / "old"
     run_trials(_trial, _specs(), out, processes=1)  # as an older version wrote it
-    with pytest.raises(ConfigError, match="no settings.json"):
+    with pytest.raises(ConfigError, match=r"no settings\.json"):
         check_settings(out, {"seed": 0})
 
 

@@ -24,18 +24,22 @@ v ≈ e / D; the loop gain k_env Δt / D must stay below 1).
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
 
 from multipih._validate import as_vector, check_positive
 from multipih.control.base import Controller
-from multipih.exceptions import ConfigError
+from multipih.exceptions import ConfigError, SensorError
 from multipih.sim.types import Observation, PoseIncrement
 
 #: stability margin of :meth:`AdmittanceConfig.check_stable` (fraction of the exact bounds)
 STABILITY_MARGIN = 0.9
+#: the largest velocity limit accepted: translations [m/s], rotations [rad/s] (a peg-in-hole
+#: cell moves at mm/s; above these a limit is a typo, not a limit)
+MAX_VEL_LIN_M_S = 1.0
+MAX_VEL_ROT_RAD_S = 10.0
+AXES = ("x", "y", "z", "α", "β", "γ")
 
 
 @dataclass(frozen=True)
@@ -49,10 +53,12 @@ class AdmittanceConfig:
     Attributes:
         mass: virtual inertia M [kg, kg·m²].
         stiffness: virtual stiffness K [N/m, N·m/rad]; 0 for pure force tracking.
-        damping: virtual damping D [N·s/m, N·m·s/rad]; if ``None``, from ``damping_ratio``.
+        damping: virtual damping D [N·s/m, N·m·s/rad], >= 0, and > 0 where the stiffness is 0
+            (force tracking settles at v = e / D); if ``None``, from ``damping_ratio``.
         damping_ratio: ζ, used where ``damping`` is ``None``: D = 2ζ√(MK) (needs K > 0).
         wrench_des: the wanted F/T reading [N, N·m].
-        max_vel: velocity limit per axis [m/s, rad/s].
+        max_vel: velocity limit per axis [m/s, rad/s]; at most ``MAX_VEL_LIN_M_S`` = 1 m/s on
+            the translations and ``MAX_VEL_ROT_RAD_S`` = 10 rad/s on the rotations.
         max_wrench_error: the force error is clipped to this per axis [N, N·m].
         dt_s: control period [s].
     """
@@ -85,10 +91,31 @@ class AdmittanceConfig:
             D = as_vector("damping", self.damping, 6)
             if np.any(D < 0):
                 raise ConfigError(f"damping: expected values >= 0, got {D.tolist()}")
+            free = (K == 0) & (D <= 0)
+            if np.any(free):
+                axes = [a for a, b in zip(AXES, free, strict=True) if b]
+                raise ConfigError(
+                    f"damping: expected values > 0 where stiffness is 0 (force tracking moves at "
+                    f"v = e / D), got damping {D.tolist()} on axes {axes} with stiffness 0"
+                )
         vmax = as_vector("max_vel", self.max_vel, 6)
         emax = as_vector("max_wrench_error", self.max_wrench_error, 6)
         if np.any(vmax <= 0):
             raise ConfigError(f"max_vel: expected values > 0, got {vmax.tolist()}")
+        for axes_idx, bound, unit in (
+            (slice(0, 3), MAX_VEL_LIN_M_S, "m/s"),
+            (slice(3, 6), MAX_VEL_ROT_RAD_S, "rad/s"),
+        ):
+            too_fast = [
+                f"{a} = {float(v)!r}"
+                for a, v in zip(AXES[axes_idx], vmax[axes_idx], strict=True)
+                if v > bound
+            ]
+            if too_fast:
+                raise ConfigError(
+                    f"max_vel: expected values <= {bound:g} {unit} on the "
+                    f"{'translations' if unit == 'm/s' else 'rotations'}, got {', '.join(too_fast)}"
+                )
         if np.any(emax <= 0):
             raise ConfigError(f"max_wrench_error: expected values > 0, got {emax.tolist()}")
         check_positive("dt_s", self.dt_s)
@@ -131,7 +158,7 @@ class AdmittanceConfig:
         w2_dt2 = K / M * self.dt_s**2
         bad = (c_dt >= 2.0 * STABILITY_MARGIN) | (w2_dt2 >= (4.0 - 2.0 * c_dt) * STABILITY_MARGIN)
         if np.any(bad):
-            axes = [a for a, b in zip(("x", "y", "z", "α", "β", "γ"), bad, strict=True) if b]
+            axes = [a for a, b in zip(AXES, bad, strict=True) if b]
             raise ConfigError(
                 f"admittance: expected (D/M)·dt < {2 * STABILITY_MARGIN:.2f} and "
                 f"(K/M)·dt² < {STABILITY_MARGIN:.2f}·(4 − 2·(D/M)·dt) for a stable discrete "
@@ -197,12 +224,19 @@ class AdmittanceController(Controller):
 
         Returns:
             the velocity (v [m/s], ω [rad/s]) after the update (a copy).
+
+        Raises:
+            SensorError: the reading is not 6 finite numbers (a measurement fault, not a
+                configuration error; the state is left unchanged).
         """
-        w = np.asarray(wrench, dtype=float)
+        try:
+            w = np.asarray(wrench, dtype=float)
+        except (TypeError, ValueError):
+            raise SensorError(f"wrench: expected 6 numbers, got {wrench!r}") from None
         if w.shape != (6,):
-            raise ConfigError(f"wrench: expected shape (6,), got {w.shape}")
-        if not math.isfinite(float(w.sum())):
-            raise ConfigError(f"wrench: expected finite values, got {w.tolist()}")
+            raise SensorError(f"wrench: expected shape (6,), got {w.shape}")
+        if not np.all(np.isfinite(w)):
+            raise SensorError(f"wrench: expected finite values, got {w.tolist()}")
         dt = self.config.dt_s
         e = np.clip(w - self.wrench_des, -self._emax, self._emax)
         a = (e - self._D * self.v - self._K * self.x) / self._M

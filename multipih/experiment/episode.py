@@ -25,6 +25,7 @@ import datetime
 import json
 import subprocess
 import zipfile
+import zlib
 from dataclasses import asdict, dataclass, is_dataclass
 from pathlib import Path
 from typing import Any
@@ -39,6 +40,17 @@ from multipih.sim import Observation, Outcome, Sim
 FORMAT = "multipih.episode"
 VERSION = 1
 MAX_CONTACTS = 16
+
+#: what reading a damaged .npz raises: a cut or foreign zip, damaged deflate data (zlib.error),
+#: a bad CRC, a bad array header or bad JSON (ValueError), a missing member (KeyError)
+READ_ERRORS: tuple[type[BaseException], ...] = (
+    zipfile.BadZipFile,
+    zlib.error,
+    EOFError,
+    OSError,
+    ValueError,
+    KeyError,
+)
 
 ARRAYS: dict[str, tuple[int | str, ...]] = {
     "t_s": ("N",),
@@ -140,8 +152,10 @@ class Episode:
                 arrays = {k: z[k] for k in files if k != "meta"}
         except DataFormatError:
             raise
-        except (zipfile.BadZipFile, EOFError, OSError, ValueError, KeyError) as exc:
-            raise DataFormatError(f"{p}: truncated or not an episode file ({exc})") from None
+        except READ_ERRORS as exc:
+            raise DataFormatError(
+                f"{p}: damaged, truncated or not an episode file ({type(exc).__name__}: {exc})"
+            ) from None
         if not isinstance(meta, dict) or meta.get("format") != FORMAT:
             raise DataFormatError(
                 f"{p}: expected format {FORMAT!r}, "
@@ -324,6 +338,7 @@ def episode_files(path: str | Path) -> list[Path]:
 __all__ = [
     "ARRAYS",
     "FORMAT",
+    "READ_ERRORS",
     "VERSION",
     "Episode",
     "EpisodeRecorder",

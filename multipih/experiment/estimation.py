@@ -53,11 +53,11 @@ from multipih.estimation import (
     wrench_pbar_from_p,
 )
 from multipih.exceptions import ConfigError, EstimationError
-from multipih.experiment.runner import run_trials
+from multipih.experiment.runner import add_force_new_argument, run_trials, settings_from_args
 from multipih.geometry import PegHoleSet, load_set
 from multipih.geometry.transforms import inv_T, rot_y_angle_rad
 from multipih.model import SceneConfig
-from multipih.sim import InitialDeviation, PoseIncrement, SensorConfig, Sim, SimConfig
+from multipih.sim import InitialDeviation, Outcome, PoseIncrement, SensorConfig, Sim, SimConfig
 
 PAPER_MAE_DEG = {"Q1": 2.25, "Q2": 2.34, "Q3": 2.46}
 PAPER_WORST_DEG = 8.73
@@ -167,6 +167,41 @@ def _beta_rad(T_h_pbar: np.ndarray) -> float:
     return rot_y_angle_rad(T_h_pbar[:3, :3])
 
 
+#: a press trial's outcome when it ran its whole protocol (approach, settle, rock, window). The
+#: simulator's episode never ends by itself in a press — the trial stops it after the window — so
+#: the simulator's own outcome is still ``running`` then (what every row said before).
+WINDOW_COMPLETE = "window_complete"
+
+
+def press_outcome(sim_outcome: Outcome, n_rows: int, n_win: int) -> tuple[str, str]:
+    """A press trial's outcome and message: the simulator's typed outcome if its episode ended
+    (force limit, instability, ...), ``window_complete`` if the whole window was sampled."""
+    if sim_outcome.done:
+        return sim_outcome.kind.value, sim_outcome.message
+    if n_rows >= n_win:
+        return WINDOW_COMPLETE, f"window of {n_win} steps sampled"
+    return "window_short", f"{n_rows} of {n_win} window steps sampled"
+
+
+def trial_row(rec: dict[str, Any]) -> dict[str, Any]:
+    """The first columns of an estimation trial's ``trials.csv`` row, from its record.
+
+    Records written before :func:`press_outcome` carry the simulator's ``running``; a record
+    without an error ran its whole window, so that reads as ``window_complete``.
+    """
+    outcome = rec.get("outcome", "")
+    if outcome == "running" and "error" not in rec:
+        outcome = WINDOW_COMPLETE
+    return {
+        "id": rec["id"],
+        "theta_true_deg": math.degrees(rec["theta_true_rad"]),
+        "peg_diameter_mm": rec["peg_diameter_mm"],
+        "hole_diameter_mm": rec["hole_diameter_mm"],
+        "beta_mean_deg": math.degrees(rec["beta_mean_rad"]),
+        "outcome": outcome,
+    }
+
+
 def press_trial(spec: dict[str, Any]) -> dict[str, Any]:
     """One placement + press + rock; returns the window (noisy and noise-free) and the truth.
 
@@ -241,16 +276,17 @@ def press_trial(spec: dict[str, Any]) -> dict[str, Any]:
                     beta_true,
                 ]
             )
+    outcome, message = press_outcome(sim.outcome, len(rows), n_win)
     out: dict[str, Any] = {
         "kind": spec["kind"],
         "theta_true_rad": th,
-        "outcome": sim.outcome.kind.value,
-        "outcome_message": sim.outcome.message,
+        "outcome": outcome,
+        "outcome_message": message,
         "peg_diameter_mm": spec["peg_diameter_mm"],
         "hole_diameter_mm": spec["hole_diameter_mm"],
     }
     if len(rows) < n_win:
-        out["error"] = f"episode ended before the window: {sim.outcome.kind.value}"
+        out["error"] = f"episode ended before the window: {outcome} ({message})"
         return out
     a = np.asarray(rows)
     # noisy reading rotated from the current {p̄} into hole-aligned axes with the measured β
@@ -392,14 +428,7 @@ def analyse(
     summary["r2_moment_model_frictionless"] = r2["frictionless"]
     rows: list[dict[str, Any]] = []
     for rec in est:
-        row: dict[str, Any] = {
-            "id": rec["id"],
-            "theta_true_deg": math.degrees(rec["theta_true_rad"]),
-            "peg_diameter_mm": rec["peg_diameter_mm"],
-            "hole_diameter_mm": rec["hole_diameter_mm"],
-            "beta_mean_deg": math.degrees(rec["beta_mean_rad"]),
-            "outcome": rec["outcome"],
-        }
+        row = trial_row(rec)
         for tag, true in (("", False), ("_noise_free", True)):
             t0 = time.perf_counter()
             try:
@@ -573,6 +602,7 @@ def write_outputs(
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
+    add_force_new_argument(parser)
     parser.add_argument("--set", required=True, help="Q1, Q2, Q3 or a path to a spec .toml")
     parser.add_argument("--trials", type=int, default=180, help="estimation trials")
     parser.add_argument("--out", required=True, help="output folder (resumable)")
@@ -643,7 +673,13 @@ def run(args: argparse.Namespace) -> int:
     out = Path(args.out)
     t0 = time.perf_counter()
     results = run_trials(
-        press_trial, specs, out, processes=args.processes, label=f"estimation {nominal.name}"
+        press_trial,
+        specs,
+        out,
+        processes=args.processes,
+        label=f"estimation {nominal.name}",
+        settings={"experiment": "estimation", **settings_from_args(args)},
+        force_new=getattr(args, "force_new", False),
     )
     summary, rows = analyse(results, nominal, mu_true, protocol, noise=noise)
     summary.update(

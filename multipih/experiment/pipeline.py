@@ -21,7 +21,7 @@ from typing import Any
 
 import numpy as np
 
-from multipih.experiment.episode import Episode, EpisodeRecorder
+from multipih.experiment.episode import Episode, EpisodeRecorder, git_revision
 from multipih.experiment.runner import add_force_new_argument, run_trials
 from multipih.experiment.skills import load_skill, skill_available
 from multipih.experiment.stage1 import (
@@ -301,7 +301,10 @@ def run(args: argparse.Namespace) -> int:
     )
     summary = summarise(rows, args.sets)
     summary["_run"] = {
-        "wall_s": time.perf_counter() - t0,
+        # a resumed run's call is short: the trials' own wall times say what the run cost
+        "wall_s_this_call": time.perf_counter() - t0,
+        "trial_wall_s_sum": float(sum(float(r.get("wall_s", 0.0)) for r in rows)),
+        "revision": git_revision(),
         "drive": args.drive,
         "trials": args.trials,
         "spread": asdict(spread),

@@ -126,14 +126,23 @@ def load_results(out_dir: str | Path) -> dict[str, dict[str, Any]]:
     done: dict[str, dict[str, Any]] = {}
     if not path.is_file():
         return done
-    lines = path.read_text(encoding="utf-8").splitlines()
-    for i, line in enumerate(lines):
+    data = path.read_bytes()
+    raw = data.split(b"\n")
+    cut_last = not data.endswith(b"\n")  # the last line was being written when interrupted
+    for i, chunk in enumerate(raw):
+        last = i == len(raw) - 1
+        try:
+            line = chunk.decode("utf-8")
+        except UnicodeDecodeError:
+            if last and cut_last:
+                break  # an interrupted write can split a multi-byte character
+            raise DataFormatError(f"{path}: line {i + 1} is not UTF-8 text") from None
         if not line.strip():
             continue
         try:
             rec = json.loads(line)
         except json.JSONDecodeError:
-            if i == len(lines) - 1:
+            if last and cut_last:
                 break  # a line cut by an interruption: that trial runs again
             raise DataFormatError(f"{path}: line {i + 1} is not JSON") from None
         if not isinstance(rec, dict) or "id" not in rec:
@@ -232,8 +241,8 @@ def run_trials(
     except OSError as exc:
         raise ConfigError(f"out: cannot create the folder {str(out)!r}: {exc}") from None
     path = out / RESULTS
+    done = load_results(out)  # refuses a damaged file before anything is rewritten
     _repair(path)
-    done = load_results(out)
     todo = [s for s in specs if str(s["id"]) not in done]
     n_proc = processes if processes is not None else (os.cpu_count() or 1)
     prog = _Progress(len(specs), len(specs) - len(todo), label)

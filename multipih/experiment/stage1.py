@@ -43,7 +43,7 @@ from multipih.control.contact_adjustment import (
 )
 from multipih.control.search import PATTERNS, SearchConfig
 from multipih.exceptions import ConfigError
-from multipih.experiment.runner import run_trials
+from multipih.experiment.runner import add_force_new_argument, run_trials
 from multipih.geometry import PegHoleSet, equivalent_plane, load_set
 from multipih.geometry.derived import peg_plate_height_m
 from multipih.geometry.transforms import inv_T
@@ -657,12 +657,18 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         help="JSON overrides of ContactAdjustmentConfig fields (default none)",
     )
     add_spread_arguments(parser)
+    add_force_new_argument(parser)
 
 
 def run(args: argparse.Namespace) -> int:
+    from multipih._validate import check_int_min, check_positive, check_seed, config_overrides
+
+    # refuse bad arguments before anything runs (a bad budget would fail every trial)
+    check_int_min("--trials", args.trials, 1)
+    check_seed("--seed", args.seed)
+    check_positive("--budget", args.budget)
     spread = spread_from_args(args)
-    controller = json.loads(args.controller)
-    ContactAdjustmentConfig(**controller)  # validate before starting workers
+    controller = config_overrides("--controller", args.controller, ContactAdjustmentConfig)
     search = {"pattern": args.search}
     SearchConfig(**search)
     specs = draw_specs(
@@ -678,8 +684,26 @@ def run(args: argparse.Namespace) -> int:
     )
     out = Path(args.out)
     t0 = time.perf_counter()
+    settings = {
+        "experiment": "stage1",
+        "set": args.set,
+        "drive": args.drive,
+        "seed": args.seed,
+        "noise": not args.ideal_sensor,
+        "spread": asdict(spread),
+        "belief": specs[0]["belief"],
+        "controller": asdict(ContactAdjustmentConfig(**controller)),
+        "search": asdict(SearchConfig(**search)),
+        "budget_s": args.budget,
+    }
     results = run_trials(
-        stage1_trial, specs, out, processes=args.processes, label=f"stage1 {args.set}"
+        stage1_trial,
+        specs,
+        out,
+        processes=args.processes,
+        label=f"stage1 {args.set}",
+        settings=settings,
+        force_new=args.force_new,
     )
     meta = {
         "set": args.set,

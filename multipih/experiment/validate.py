@@ -9,7 +9,9 @@ not the noise model):
 4. the apparent friction |f_z| / |f_x| while the pegs slide down pressed on the walls with 5 N
    is within ±5 % of the spec's μ;
 5. a static two-peg press at 20° and 30° (5 N down, 15 N outward): the F/T reading equals the
-   sum of the contact forces on the peg plate within 1 %;
+   sum of the contact forces on the peg plate within 1 %, and its moment about O_p̄ (the point
+   the reading is expressed about, in {p̄}) equals the contact forces' moment about O_p̄ within
+   1 % — stage 2 estimates the tilt from m_y, so the moment must be right, not only the force;
 6. the drive's kinematics (Pinocchio for the UR5e) agree with MuJoCo's;
 7. steps per second over the runs.
 """
@@ -242,6 +244,8 @@ def validate(peg_set: PegHoleSet, drive: str = "ur5e", n_segments: int = 24) -> 
 
     # 5. static two-peg press at 20° and 30°
     errs = []
+    m_errs: list[float] = []  # relative moment error
+    m_abs: list[float] = []  # absolute moment error [N·m]
     for deg in (20.0, 30.0):
         th = math.radians(deg)
         adm = _adm(dt, (-15.0, 0.0, 5.0, 0.0, 0.0, 0.0), d_lin=1500.0)
@@ -262,17 +266,34 @@ def validate(peg_set: PegHoleSet, drive: str = "ur5e", n_segments: int = 24) -> 
         )
         if not acc:
             errs.append(float("inf"))
+            m_errs.append(float("inf"))
+            m_abs.append(float("inf"))
             continue
         reading = np.mean([a for a, _ in acc], axis=0)
         contact = np.mean([b for _, b in acc], axis=0)
         norm_c = max(float(np.linalg.norm(contact[:3])), 1e-9)
         err = float(np.linalg.norm(reading[:3] - contact[:3])) / norm_c
         errs.append(err)
+        # both moments are about O_p̄ in {p̄}: the reading's (Sim._to_pbar) and the contacts'
+        # (_contact_wrench_pbar)
+        m_err = float(np.linalg.norm(reading[3:] - contact[3:]))
+        m_abs.append(m_err)
+        m_errs.append(m_err / max(float(np.linalg.norm(contact[3:])), 1e-9))
         rep.figures[f"press{deg:.0f}_reading"] = reading.tolist()
         rep.figures[f"press{deg:.0f}_contact"] = contact.tolist()
     press_err = max(errs) * 100.0
+    press_m_err = max(m_errs) * 100.0
+    press_m_abs = max(m_abs)
     rep.rows.append(
         CheckRow("static press F/T vs contacts [%]", f"{press_err:.3f}", "<= 1.0", press_err <= 1.0)
+    )
+    rep.rows.append(
+        CheckRow(
+            "static press moment vs contacts [%]",
+            f"{press_m_err:.3f} ({press_m_abs:.1e} N·m)",
+            "<= 1.0",
+            press_m_err <= 1.0,
+        )
     )
 
     # 3. penetration over everything above
@@ -312,6 +333,8 @@ def validate(peg_set: PegHoleSet, drive: str = "ur5e", n_segments: int = 24) -> 
             "apparent_mu": apparent_mu,
             "spec_mu": mu,
             "press_force_error_pct": press_err,
+            "press_moment_error_pct": press_m_err,
+            "press_moment_error_nm": press_m_abs,
             "kinematics_error_m": kin_err,
             "jacobian_error": jac_err,
             "steps_per_s": sps,

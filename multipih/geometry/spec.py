@@ -261,7 +261,18 @@ class PegHoleSet:
         if not p.is_file():
             raise SpecError(f"spec file: expected an existing TOML file, got {str(p)!r}")
         try:
-            data = tomllib.loads(p.read_text(encoding="utf-8"))
+            raw = p.read_bytes()
+        except OSError as exc:
+            raise SpecError(f"{p}: cannot read the spec file: {exc}") from None
+        try:
+            text = raw.decode("utf-8")
+        except UnicodeDecodeError as exc:
+            raise SpecError(
+                f"{p}: expected a UTF-8 TOML text file, got undecodable bytes at offset "
+                f"{exc.start} ({exc.reason})"
+            ) from None
+        try:
+            data = tomllib.loads(text)
         except tomllib.TOMLDecodeError as exc:
             raise SpecError(f"{p}: not valid TOML: {exc}") from None
         return cls.from_dict(data, source=str(p))

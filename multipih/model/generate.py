@@ -8,6 +8,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from multipih._validate import writable_dir
+from multipih.exceptions import ConfigError
 from multipih.geometry import builtin_set_names, load_set
 from multipih.model.scene import DRIVES, SceneConfig, to_mjcf
 
@@ -26,11 +28,21 @@ def model_files() -> dict[str, str]:
 
 
 def generate_models(out_dir: str | Path = "models") -> list[Path]:
-    root = Path(out_dir)
+    """Write :func:`model_files` under ``out_dir``; returns the paths written.
+
+    Raises:
+        ConfigError: ``out_dir`` (or a folder or file under it) cannot be created or written.
+    """
+    root = writable_dir("out_dir", out_dir)
     written = []
     for rel, text in model_files().items():
         p = root / rel
-        p.parent.mkdir(parents=True, exist_ok=True)
-        p.write_text(text, encoding="utf-8")
+        try:
+            p.parent.mkdir(parents=True, exist_ok=True)
+            p.write_text(text, encoding="utf-8")
+        except OSError as exc:
+            raise ConfigError(
+                f"out_dir: cannot write {str(p)!r} under {str(root)!r} ({exc.strerror or exc})"
+            ) from None
         written.append(p)
     return written

@@ -68,6 +68,28 @@ def find_episodes(path: str | Path) -> tuple[list[EpisodeEntry], list[str]]:
     return entries, bad
 
 
+def load_first(entries: list[EpisodeEntry]) -> tuple[list[EpisodeEntry], Episode, list[str]]:
+    """Load the first readable episode of ``entries``: the entries without the unreadable ones
+    before it (a file whose arrays are damaged has a readable ``meta``, so
+    :func:`find_episodes` lists it), that episode, and a message per file skipped.
+
+    Raises:
+        DataFormatError: no entry loads.
+    """
+    bad: list[str] = []
+    for i, entry in enumerate(entries):
+        try:
+            ep = Episode.load(entry.path)
+        except DataFormatError as exc:
+            bad.append(str(exc))
+            continue
+        return entries[i:], ep, bad
+    if len(bad) == 1:
+        raise DataFormatError(bad[0])
+    first = f" ({bad[0]})" if bad else ""
+    raise DataFormatError(f"episodes: none of the {len(entries)} episode files loads{first}")
+
+
 def scene_model_of(ep: Episode) -> SceneModel:
     """The :class:`SceneModel` of an episode."""
     meta = ep.meta
@@ -96,8 +118,10 @@ class EpisodeViewer:
     def __init__(
         self, path: str | Path, *, host: str = DEFAULT_HOST, port: int = DEFAULT_PORT
     ) -> None:
-        self.entries, self.unreadable = find_episodes(path)
-        self.episode = Episode.load(self.entries[0].path)  # fail before the server starts
+        entries, self.unreadable = find_episodes(path)
+        # fail before the server starts if none loads; skip (and report) damaged ones
+        self.entries, self.episode, skipped = load_first(entries)
+        self.unreadable += skipped
         self.server = start_server(host, port, label="multipih view")
         self._lock = threading.RLock()
         self.frame = -1

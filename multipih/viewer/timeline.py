@@ -15,7 +15,7 @@ from typing import Any
 import numpy as np
 
 from multipih.exceptions import DataFormatError
-from multipih.experiment.episode import FORMAT, Episode
+from multipih.experiment.episode import FORMAT, READ_ERRORS, Episode
 
 MAX_PLOT_POINTS = 2000
 
@@ -36,8 +36,10 @@ def read_meta(path: str | Path) -> dict[str, Any]:
             meta = json.loads(str(z["meta"]))
     except DataFormatError:
         raise
-    except (zipfile.BadZipFile, EOFError, OSError, ValueError, KeyError) as exc:
-        raise DataFormatError(f"{p}: truncated or not an episode file ({exc})") from None
+    except READ_ERRORS as exc:
+        raise DataFormatError(
+            f"{p}: damaged, truncated or not an episode file ({type(exc).__name__}: {exc})"
+        ) from None
     if not isinstance(meta, dict) or meta.get("format") != FORMAT:
         raise DataFormatError(f"{p}: expected format {FORMAT!r}")
     return meta
