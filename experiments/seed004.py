@@ -102,9 +102,11 @@ def write_table(root: Path, sets: list[str]) -> str:
     for s in sets:
         cells = []
         for scn in SEED004_SCENARIOS:
-            r = by.get((s, scn))
+            got = by.get((s, scn))
             cells.append(
-                f"{100 * r['success_rate']:.0f} % ({r['successes']}/{r['trials']})" if r else "—"
+                f"{100 * got['success_rate']:.0f} % ({got['successes']}/{got['trials']})"
+                if got
+                else "—"
             )
         lines.append(f"| multipih, {s} | " + " | ".join(cells) + " |")
     lines.append(
@@ -116,16 +118,16 @@ def write_table(root: Path, sets: list[str]) -> str:
     for s in sets:
         cells = []
         for scn in SEED004_SCENARIOS:
-            r = by.get((s, scn))
+            got = by.get((s, scn))
             cells.append(
-                f"{r['cycle_time_mean_s']:.1f} ± {r['cycle_time_std_s']:.1f}" if r else "—"
+                f"{got['cycle_time_mean_s']:.1f} ± {got['cycle_time_std_s']:.1f}" if got else "—"
             )
         lines.append(f"| multipih, {s}: whole cycle | " + " | ".join(cells) + " |")
         cells = []
         for scn in SEED004_SCENARIOS:
-            r = by.get((s, scn))
+            got = by.get((s, scn))
             cells.append(
-                f"{r['stage1_time_mean_s']:.1f} ({r['search_time_mean_s']:.1f})" if r else "—"
+                f"{got['stage1_time_mean_s']:.1f} ({got['search_time_mean_s']:.1f})" if got else "—"
             )
         lines.append(f"| multipih, {s}: stage 1 (search) | " + " | ".join(cells) + " |")
     lines.append(
@@ -137,8 +139,8 @@ def write_table(root: Path, sets: list[str]) -> str:
     for s in sets:
         cells = []
         for scn in SEED004_SCENARIOS:
-            r = by.get((s, scn))
-            cells.append(f"{r['false_reached']} / {r['stage1_force_limit']}" if r else "—")
+            got = by.get((s, scn))
+            cells.append(f"{got['false_reached']} / {got['stage1_force_limit']}" if got else "—")
         lines.append(f"| multipih, {s} | " + " | ".join(cells) + " |")
     fails = []
     for r in rows:
@@ -150,7 +152,7 @@ def write_table(root: Path, sets: list[str]) -> str:
     return text
 
 
-def main() -> None:
+def build_parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
     ap.add_argument("--sets", nargs="+", default=["Q1", "Q2", "Q3"], help="default Q1 Q2 Q3")
     ap.add_argument("--trials", type=int, default=40, help="episodes per set and scenario")
@@ -162,7 +164,11 @@ def main() -> None:
     ap.add_argument("--tilt-spread", type=float, default=10.0, help="δ [deg] (default 10)")
     ap.add_argument("--search", default="directed", help="stage 1's search (default directed)")
     ap.add_argument("--table-only", action="store_true", help="only rewrite the table")
-    args = ap.parse_args()
+    return ap
+
+
+def main(argv: list[str] | None = None) -> None:
+    args = build_parser().parse_args(argv)
     root = Path(args.out)
     t0 = time.perf_counter()
     if not args.table_only:

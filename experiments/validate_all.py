@@ -1,6 +1,7 @@
 """Run `multipih validate-sim` on Q1–Q3 with both drives; write results/validate-sim/.
 
-python experiments/validate_all.py [--out results/validate-sim]
+python experiments/validate_all.py [--out results/validate-sim] [--sets Q1 Q2 Q3]
+[--drives ur5e wrist]
 """
 
 from __future__ import annotations
@@ -10,6 +11,7 @@ import datetime
 import json
 import platform
 import subprocess
+import sys
 from pathlib import Path
 
 from multipih.experiment.validate import validate
@@ -31,15 +33,40 @@ def row(j: dict) -> str:
     )
 
 
-def main() -> None:
+def _args_text(argv: list[str] | None) -> str:
+    args = sys.argv[1:] if argv is None else argv
+    return "".join(f" {a}" for a in args)
+
+
+def _scope(sets: list[str], drives: list[str]) -> str:
+    if sets == ["Q1", "Q2", "Q3"] and sorted(drives) == ["ur5e", "wrist"]:
+        return "Q1–Q3, both drives"
+    return f"{', '.join(sets)}; drive{'s' if len(drives) > 1 else ''} {', '.join(drives)}"
+
+
+def build_parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(description=__doc__)
-    ap.add_argument("--out", default="results/validate-sim")
-    args = ap.parse_args()
+    ap.add_argument(
+        "--out", default="results/validate-sim", help="output folder (default results/validate-sim)"
+    )
+    ap.add_argument("--sets", nargs="+", default=["Q1", "Q2", "Q3"], help="sets (default Q1 Q2 Q3)")
+    ap.add_argument(
+        "--drives",
+        nargs="+",
+        default=["ur5e", "wrist"],
+        choices=["ur5e", "wrist"],
+        help="drives (default ur5e wrist)",
+    )
+    return ap
+
+
+def main(argv: list[str] | None = None) -> None:
+    args = build_parser().parse_args(argv)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     rows = []
-    for name in ("Q1", "Q2", "Q3"):
-        for drive in ("ur5e", "wrist"):
+    for name in args.sets:
+        for drive in args.drives:
             rep = validate(load_set(name), drive=drive)
             (out / f"{name}_{drive}.txt").write_text(
                 rep.table() + "\n" + json.dumps(rep.figures, sort_keys=True) + "\n",
@@ -51,9 +78,9 @@ def main() -> None:
         ["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True
     ).stdout
     md = [
-        "# validate-sim on Q1–Q3, both drives",
+        f"# validate-sim on {_scope(args.sets, args.drives)}",
         "",
-        f"Command: `python experiments/validate_all.py`; revision {rev.strip()}; "
+        f"Command: `python experiments/validate_all.py{_args_text(argv)}`; revision {rev.strip()}; "
         f"{datetime.date.today()}; {platform.node()} "
         f"({platform.processor() or platform.machine()}), "
         "2 cores shared with other work (steps/s are indicative).",

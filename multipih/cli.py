@@ -41,6 +41,27 @@ def _generate_models(args: argparse.Namespace) -> int:
     return 0
 
 
+def _first_line(doc: str | None, name: str) -> str:
+    """A module docstring's first line as a one-line help: without reST ``literal`` marks and
+    without a leading ``multipih ... :`` or ``<name>:``."""
+    lines = (doc or "").strip().splitlines()
+    line = lines[0].replace("``", "").strip() if lines else ""
+    head, sep, rest = line.partition(": ")
+    if sep and (head == name or head.startswith("multipih ")):
+        line = rest
+    return line or name
+
+
+def _description(doc: str | None, name: str) -> str:
+    """A module docstring's first paragraph as a subcommand's description."""
+    para = (doc or "").strip().split("\n\n", 1)[0]
+    text = " ".join(para.replace("``", "").split())
+    head, sep, rest = text.partition(": ")
+    if sep and (head == name or head.startswith("multipih ")):
+        text = rest
+    return (text[:1].upper() + text[1:]) if text else name
+
+
 def build_parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(
         prog="multipih",
@@ -55,15 +76,27 @@ def build_parser() -> argparse.ArgumentParser:
         description="Runs the physics checks and prints a table and a final JSON line.",
     )
     v.add_argument("--set", default="Q1", help="Q1, Q2, Q3 or a path to a spec .toml (default Q1)")
-    v.add_argument("--drive", default="ur5e", choices=["ur5e", "wrist"], help="default ur5e")
+    v.add_argument(
+        "--drive", default="ur5e", choices=["ur5e", "wrist"], help="robot drive (default ur5e)"
+    )
     v.add_argument("--segments", type=int, default=24, help="boxes per hole ring (default 24)")
     v.set_defaults(func=_validate_sim)
 
-    g = sub.add_parser("generate-models", help="write the MJCF and set files under models/")
+    g = sub.add_parser(
+        "generate-models",
+        help="write the MJCF and set files under models/",
+        description="Writes the MJCF scenes and the peg-hole set files of Q1-Q3 into --out and "
+        "prints their paths.",
+    )
     g.add_argument("--out", default="models", help="output folder (default models/)")
     g.set_defaults(func=_generate_models)
 
-    exp = sub.add_parser("experiment", help="run an experiment protocol")
+    exp = sub.add_parser(
+        "experiment",
+        help="run an experiment protocol",
+        description="Runs one experiment protocol, its trials in parallel and resumable in its "
+        "--out; at the end it prints its tables and the files it wrote.",
+    )
     exp_sub = exp.add_subparsers(dest="experiment", required=True)
     for name in EXPERIMENTS:
         try:
@@ -72,7 +105,8 @@ def build_parser() -> argparse.ArgumentParser:
             if exc.name == f"multipih.experiment.{name}":
                 continue
             raise
-        p = exp_sub.add_parser(name, help=(mod.__doc__ or name).strip().splitlines()[0])
+        first = _first_line(mod.__doc__, name)
+        p = exp_sub.add_parser(name, help=first, description=_description(mod.__doc__, name))
         mod.add_arguments(p)
         p.set_defaults(func=mod.run)
 
@@ -83,7 +117,8 @@ def build_parser() -> argparse.ArgumentParser:
             if exc.name == f"multipih.{name}_cli":
                 continue
             raise
-        p = sub.add_parser(name, help=(mod.__doc__ or name).strip().splitlines()[0])
+        first = _first_line(mod.__doc__, name)
+        p = sub.add_parser(name, help=first, description=_description(mod.__doc__, name))
         mod.add_arguments(p)
         p.set_defaults(func=mod.run)
     return ap

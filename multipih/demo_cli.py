@@ -4,8 +4,8 @@ The honest protocol (multipih.scenario): the cell believes the nominal grasp θ�
 the set's supported range) and the nominal hole pose; the truth is drawn around it from the seed
 (θ = θ₀ ± 10°, out-of-plane ±2°, hole ±2 mm, ±3° yaw), the robot starts where the belief puts
 the tips. The UR5e cell with a noisy wrist sensor; prints progress, a summary (stage times, θ̂ vs
-the true θ, outcome), writes the
-episode file and says how to view it. The last line is JSON; the exit status is 0 on success.
+the true θ, outcome), writes the episode file and says how to view it. With ``--json`` the last
+line is the result as JSON; the exit status is 0 on success.
 """
 
 from __future__ import annotations
@@ -17,6 +17,7 @@ import sys
 import time
 from collections.abc import Callable
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -34,9 +35,16 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
         "--seed", type=int, default=0, help="seed of the scene and the noise (default 0)"
     )
     p.add_argument("--out", default="out", help="folder for the episode file (default ./out)")
-    p.add_argument("--drive", default="ur5e", choices=["ur5e", "wrist"], help="default ur5e")
+    p.add_argument(
+        "--drive", default="ur5e", choices=["ur5e", "wrist"], help="robot drive (default ur5e)"
+    )
     p.add_argument("--view", action="store_true", help="show the episode live in the web viewer")
     p.add_argument("--port", type=int, default=8080, help="viewer port with --view (default 8080)")
+    p.add_argument(
+        "--json",
+        action="store_true",
+        help="end with the result as one JSON line (success, θ, times, episode path)",
+    )
 
 
 class _Progress:
@@ -124,21 +132,32 @@ def run(args: argparse.Namespace) -> int:
     )
     if path is not None:
         print(f"  episode: {path}   view it with: multipih view {path}")
+    if getattr(args, "json", False):
+        _print_json(row, path, wall)
+    if live is not None:
+        live.finish()
+    return 0 if row["success"] else 1
+
+
+def _finite(v: Any) -> Any:
+    """A stage that never ran has a NaN time: JSON null, not the invalid ``NaN``."""
+    return None if isinstance(v, float) and not math.isfinite(v) else v
+
+
+def _print_json(row: dict[str, Any], path: Path | None, wall: float) -> None:
+    """The result as one JSON line (``--json``)."""
+    stages = {k: _finite(row[f"{k}_time_s"]) for k in ("stage1", "stage2", "stage3")}
     print(
         json.dumps(
             {
                 "success": bool(row["success"]),
                 "outcome": row["outcome"],
-                "theta_true_deg": row["theta_true_deg"],
-                "theta_est_deg": row["theta_est_deg"],
-                "total_time_s": row["total_time_s"],
-                "stage_times_s": {k: row[f"{k}_time_s"] for k in ("stage1", "stage2", "stage3")},
+                "theta_true_deg": _finite(row["theta_true_deg"]),
+                "theta_est_deg": _finite(row["theta_est_deg"]),
+                "total_time_s": _finite(row["total_time_s"]),
+                "stage_times_s": stages,
                 "episode_path": str(path) if path else None,
                 "wall_s": wall,
-            },
-            default=lambda o: None if isinstance(o, float) and not math.isfinite(o) else o,
+            }
         )
     )
-    if live is not None:
-        live.finish()
-    return 0 if row["success"] else 1

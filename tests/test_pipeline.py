@@ -20,7 +20,7 @@ from multipih.sim import SensorConfig, Sim, SimConfig
 def test_demo_runs_a_full_three_stage_episode(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
-    code = main(["demo", "--seed", "0", "--out", str(tmp_path)])
+    code = main(["demo", "--seed", "0", "--out", str(tmp_path), "--json"])
     out = capsys.readouterr().out
     result = json.loads(out.strip().splitlines()[-1])
     for key in ("success", "theta_true_deg", "theta_est_deg", "total_time_s", "episode_path"):

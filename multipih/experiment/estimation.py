@@ -26,6 +26,12 @@ Noise on (default): the simulator's ``SensorConfig()`` and each trial's d and D 
 uniformly within ±0.01 mm in the simulated spec (the estimator keeps the nominal geometry).
 The scene's hole rings have 96 boxes (``--segments``): with 24 the edge contacts at N2 sit on
 straight facet edges and bias μ* and θ̂ (docs/estimation.md).
+
+``multipih experiment estimation --sets Q1 [Q2 Q3] --out DIR`` (``--set Q1`` is the deprecated
+one-set spelling): one set writes into ``DIR``, several into ``DIR/<set>/`` — ``results.jsonl``,
+``settings.json``, ``summary.json``, ``trials.csv``, ``table.md`` (ours beside the paper's),
+``theta_estimates.png``. At the end it prints each ``table.md``, the files written and the
+headline numbers as JSON (keyed by set for several sets).
 """
 
 from __future__ import annotations
@@ -52,7 +58,16 @@ from multipih.estimation import (
     predict_moment_y_pbar,
     wrench_pbar_from_p,
 )
+from multipih.estimation.friction import MIN_FRICTION_SAMPLES
 from multipih.exceptions import ConfigError, EstimationError
+from multipih.experiment.options import (
+    add_sets_argument,
+    existing,
+    per_set_args,
+    print_report,
+    set_folders,
+    sets_of,
+)
 from multipih.experiment.runner import add_force_new_argument, run_trials, settings_from_args
 from multipih.geometry import PegHoleSet, load_set
 from multipih.geometry.transforms import inv_T, rot_y_angle_rad
@@ -601,29 +616,75 @@ def write_outputs(
     (out / "table.md").write_text("\n".join(lines))
 
 
+#: what one set's run writes in its folder
+OUTPUTS = (
+    "results.jsonl",
+    "settings.json",
+    "summary.json",
+    "trials.csv",
+    "table.md",
+    "theta_estimates.png",
+)
+#: the headline numbers printed at the end
+HEADLINE = (
+    "n_trials",
+    "mu_true",
+    "mu_estimate",
+    "mu_estimate_noise_free",
+    "theta_mae_deg",
+    "theta_mae_deg_noise_free",
+    "theta_max_deg",
+    "delta_d_mae_mm",
+    "frac_below_arccos",
+    "r2_moment_model",
+)
+
+
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     add_force_new_argument(parser)
-    parser.add_argument("--set", required=True, help="Q1, Q2, Q3 or a path to a spec .toml")
-    parser.add_argument("--trials", type=int, default=180, help="estimation trials")
-    parser.add_argument("--out", required=True, help="output folder (resumable)")
-    parser.add_argument("--drive", choices=("ur5e", "wrist"), default="ur5e")
-    parser.add_argument("--processes", type=int, default=1)
-    parser.add_argument("--noise", choices=("on", "off"), default="on")
+    add_sets_argument(
+        parser, default=None, alias=True, what="several write one folder each, <out>/<set>/"
+    )
     parser.add_argument(
-        "--friction", type=float, default=None, help="override the spec's μ (e.g. 0.25)"
+        "--trials", type=int, default=180, help="estimation trials per set (default 180)"
+    )
+    parser.add_argument(
+        "--out",
+        required=True,
+        help="output folder (resumable): the set's, or holding <set>/ for several sets",
+    )
+    parser.add_argument(
+        "--drive", choices=("ur5e", "wrist"), default="ur5e", help="robot drive (default ur5e)"
+    )
+    parser.add_argument("--processes", type=int, default=1, help="worker processes (default 1)")
+    parser.add_argument(
+        "--noise",
+        choices=("on", "off"),
+        default="on",
+        help="sensor noise and ±0.01 mm diameters (on) or an ideal sensor and the nominal "
+        "geometry (off) (default on)",
+    )
+    parser.add_argument(
+        "--friction",
+        type=float,
+        default=None,
+        help="override the spec's μ, e.g. 0.25 (default: the spec's)",
     )
     parser.add_argument(
         "--calibration",
         type=int,
         default=N_CALIBRATION,
-        help="calibration samples (20 in the paper)",
+        help=f"calibration trials per set, at least {MIN_FRICTION_SAMPLES} "
+        f"(default {N_CALIBRATION}, as in the paper)",
     )
-    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument(
+        "--seed", type=int, default=0, help="seed of the tilts, tolerances, noise (default 0)"
+    )
     parser.add_argument(
         "--segments",
         type=int,
         default=N_SEGMENTS,
-        help="boxes per hole ring in the simulated scene",
+        help=f"boxes per hole ring in the simulated scene, 8 to 256 (default {N_SEGMENTS})",
     )
     parser.add_argument(
         "--theta-range",
@@ -634,23 +695,22 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         help="tilt range [deg] (default: the set's supported range)",
     )
     parser.add_argument(
-        "--press", type=float, default=PressProtocol.press_N, help="straight-down press in {p̄} [N]"
+        "--press",
+        type=float,
+        default=PressProtocol.press_N,
+        help=f"straight-down press in {{p̄}} [N] (default {PressProtocol.press_N:g})",
     )
     parser.add_argument(
         "--rock-rate",
         type=float,
         default=PressProtocol.rock_rate_rad_s,
-        help="rotation rate about Y_p̄ during the window [rad/s]",
+        help="rotation rate about Y_p̄ during the window [rad/s]; 0 = a static hold "
+        f"(default {PressProtocol.rock_rate_rad_s:g})",
     )
 
 
-def run(args: argparse.Namespace) -> int:
-    if args.trials < 1:
-        raise ConfigError(f"--trials: expected >= 1, got {args.trials}")
-    protocol = PressProtocol(press_N=args.press, rock_rate_rad_s=args.rock_rate)
-    nominal = load_set(args.set)
-    mu_true = float(args.friction) if args.friction is not None else nominal.friction
-    noise = args.noise == "on"
+def _theta_range(args: argparse.Namespace, nominal: PegHoleSet) -> tuple[float, float]:
+    """The tilt range of a set's run: ``--theta-range`` or the set's supported range."""
     rng_deg = (
         tuple(args.theta_range)
         if args.theta_range
@@ -658,6 +718,47 @@ def run(args: argparse.Namespace) -> int:
     )
     if not (0.0 < rng_deg[0] < rng_deg[1] < 80.0):
         raise ConfigError(f"--theta-range: expected 0 < LO < HI < 80 deg, got {rng_deg}")
+    return (float(rng_deg[0]), float(rng_deg[1]))
+
+
+def run(args: argparse.Namespace) -> int:
+    """Every set of ``--sets`` in turn, each into its folder (:func:`set_folders`)."""
+    from multipih._validate import check_int_min, check_nonneg, check_seed
+
+    # refuse bad arguments, for every set, before anything runs
+    check_int_min("--trials", args.trials, 1)
+    check_int_min("--calibration", args.calibration, MIN_FRICTION_SAMPLES)  # the μ fit's minimum
+    check_int_min("--processes", args.processes, 1)
+    check_seed("--seed", args.seed)
+    if args.friction is not None:
+        check_nonneg("--friction", args.friction)
+    check_int_min("--segments", args.segments, 8)
+    if args.segments > 256:
+        raise ConfigError(f"--segments: expected an int in [8, 256], got {args.segments!r}")
+    check_positive("--press", args.press)
+    if not (math.isfinite(args.rock_rate) and abs(args.rock_rate) <= 0.5):
+        raise ConfigError(f"--rock-rate: expected |value| <= 0.5 rad/s, got {args.rock_rate!r}")
+    folders = set_folders("--sets", sets_of(args), args.out)
+    for set_name, _ in folders:
+        _theta_range(args, load_set(set_name))
+    headline: dict[str, dict[str, Any]] = {}
+    files: list[Path] = []
+    for set_name, folder in folders:
+        headline[set_name] = _run_set(per_set_args(args, set_name, folder))
+        files += existing(folder, OUTPUTS)
+    print_report([folder / "table.md" for _, folder in folders], files)
+    out = next(iter(headline.values())) if len(headline) == 1 else headline
+    print(json.dumps(out, indent=2))
+    return 0
+
+
+def _run_set(args: argparse.Namespace) -> dict[str, Any]:
+    """One set's run (``args.set``, ``args.out``); returns its headline numbers."""
+    protocol = PressProtocol(press_N=args.press, rock_rate_rad_s=args.rock_rate)
+    nominal = load_set(args.set)
+    mu_true = float(args.friction) if args.friction is not None else nominal.friction
+    noise = args.noise == "on"
+    rng_deg = _theta_range(args, nominal)
     specs = make_specs(
         args.set,
         args.trials,
@@ -677,7 +778,8 @@ def run(args: argparse.Namespace) -> int:
         specs,
         out,
         processes=args.processes,
-        label=f"estimation {nominal.name}",
+        # the progress counts both kinds of trial: say so
+        label=f"estimation {nominal.name} ({args.calibration} calibration + {args.trials} trials)",
         settings={"experiment": "estimation", **settings_from_args(args)},
         force_new=getattr(args, "force_new", False),
     )
@@ -696,24 +798,4 @@ def run(args: argparse.Namespace) -> int:
         }
     )
     write_outputs(out, nominal.name, summary, rows)
-    print(
-        json.dumps(
-            {
-                k: summary[k]
-                for k in (
-                    "n_trials",
-                    "mu_true",
-                    "mu_estimate",
-                    "mu_estimate_noise_free",
-                    "theta_mae_deg",
-                    "theta_mae_deg_noise_free",
-                    "theta_max_deg",
-                    "delta_d_mae_mm",
-                    "frac_below_arccos",
-                    "r2_moment_model",
-                )
-            },
-            indent=2,
-        )
-    )
-    return 0
+    return {k: summary[k] for k in HEADLINE}

@@ -4,7 +4,8 @@
 (grasp tilt θ uniform over the range stage 2 supports, out-of-plane grasp errors, hole position
 errors), in parallel and resumable, and writes ``summary.json`` (keyed by set), ``pipeline.md``
 / ``pipeline.csv`` (success rate, per-stage and total cycle time, estimation error, failure
-reasons by stage) and one episode file per trial under ``episodes/``.
+reasons by stage) and one episode file per trial under ``episodes/``. At the end it prints
+``pipeline.md``, the files written and, last, ``summary.json`` as one JSON line.
 """
 
 from __future__ import annotations
@@ -22,6 +23,7 @@ from typing import Any
 import numpy as np
 
 from multipih.experiment.episode import Episode, EpisodeRecorder, git_revision
+from multipih.experiment.options import add_sets_argument, check_sets, existing, print_report
 from multipih.experiment.runner import add_force_new_argument, run_trials
 from multipih.experiment.skills import load_skill, skill_available
 from multipih.experiment.stage1 import (
@@ -243,25 +245,52 @@ def pipeline_trial(spec: dict[str, Any]) -> dict[str, Any]:
     return row
 
 
+#: what a run writes in its folder (besides ``episodes/``)
+OUTPUTS = ("results.jsonl", "settings.json", "summary.json", "pipeline.csv", "pipeline.md")
+
+
 def add_arguments(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--sets", nargs="+", default=["Q1", "Q2", "Q3"], help="sets (default Q1 Q2 Q3)")
+    add_sets_argument(p, default=["Q1", "Q2", "Q3"], what="all in the one --out")
     p.add_argument("--trials", type=int, default=40, help="episodes per set (default 40)")
-    p.add_argument("--out", required=True, help="output folder")
-    p.add_argument("--drive", default="ur5e", choices=["ur5e", "wrist"], help="default ur5e")
-    p.add_argument("--processes", type=int, default=None, help="worker processes (default: cores)")
-    p.add_argument("--seed", type=int, default=1000, help="first seed (trial i uses seed + i)")
-    p.add_argument("--no-episodes", action="store_true", help="do not write episode files")
+    p.add_argument("--out", required=True, help="output folder (resumable)")
+    p.add_argument(
+        "--drive", default="ur5e", choices=["ur5e", "wrist"], help="robot drive (default ur5e)"
+    )
+    p.add_argument(
+        "--processes", type=int, default=None, help="worker processes (default: all cores)"
+    )
+    p.add_argument(
+        "--seed", type=int, default=1000, help="first seed: trial i uses seed + i (default 1000)"
+    )
+    p.add_argument(
+        "--no-episodes",
+        action="store_true",
+        help="do not write episode files (default: one per trial under <out>/episodes/)",
+    )
     p.add_argument(
         "--chamfer-mm",
         type=float,
         default=None,
-        help="give the holes this 45° entry chamfer instead of the spec's (Table III used 0.5)",
+        help="give the holes this 45° entry chamfer instead of the spec's (Table III used 0.5) "
+        "(default: the spec's)",
     )
     add_spread_arguments(p)
     add_force_new_argument(p)
 
 
 def run(args: argparse.Namespace) -> int:
+    from multipih._validate import check_int_min, check_nonneg, check_seed
+
+    # refuse bad arguments before anything runs
+    check_int_min("--trials", args.trials, 1)
+    check_seed("--seed", args.seed)
+    if args.processes is not None:
+        check_int_min("--processes", args.processes, 1)
+    if args.chamfer_mm is not None:
+        check_nonneg("--chamfer-mm", args.chamfer_mm)
+    args.sets = check_sets("--sets", args.sets)
+    for s in args.sets:
+        load_set(s)  # a bad spec file is refused now, not in every worker
     out = Path(args.out)
     spread = spread_from_args(args)
     specs = [
@@ -295,7 +324,8 @@ def run(args: argparse.Namespace) -> int:
         specs,
         out,
         processes=args.processes,
-        label="pipeline",
+        label=f"pipeline ({len(args.sets)} set{'s' if len(args.sets) > 1 else ''} × "
+        f"{args.trials} episodes)",
         settings=settings,
         force_new=getattr(args, "force_new", False),
     )
@@ -313,6 +343,11 @@ def run(args: argparse.Namespace) -> int:
         "seed": args.seed,
     }
     write_tables(out, rows, summary)
+    files: list[Path | str] = list(existing(out, OUTPUTS))
+    n_ep = sum(1 for r in rows if r.get("episode_path"))
+    if n_ep:
+        files.append(f"{out / 'episodes'}/ ({n_ep} episode files)")
+    print_report([out / "pipeline.md"], files)
     print(json.dumps(summary, sort_keys=True))
     return 0
 

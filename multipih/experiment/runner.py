@@ -185,9 +185,11 @@ class _Progress:
             return
         el = time.perf_counter() - self.t0
         n = self.done - self.start
-        eta = (self.total - self.done) * el / n if n else float("nan")
+        # no estimate before a trial of this call has finished (resumed trials cost nothing)
+        eta = f"{(self.total - self.done) * el / n:6.0f}s" if n else "     ?"
+        resumed = f" ({self.start} resumed)" if self.start else ""
         sys.stderr.write(
-            f"\r{self.label}: {self.done}/{self.total}  {el:6.0f}s elapsed  eta {eta:6.0f}s "
+            f"\r{self.label}: {self.done}/{self.total}{resumed}  {el:6.0f}s elapsed  eta {eta} "
         )
         sys.stderr.flush()
 

@@ -1,7 +1,7 @@
 """Stage 1: passive contact adjustment to the symmetric constrained state, over random starts.
 
-``multipih experiment stage1 --set Q1 --trials 100 --out results/stage1/Q1 [--drive ur5e|wrist]
-[--processes P]``
+``multipih experiment stage1 --sets Q1 [Q2 Q3] --trials 100 --out results/stage1
+[--drive ur5e|wrist] [--processes P]`` (``--set Q1`` is the deprecated one-set spelling)
 
 Each trial draws the truth around the cell's belief (:mod:`multipih.scenario`: θ = θ₀ ± δ,
 out-of-plane grasp errors, hole offset and yaw), starts the robot where the *belief* puts the
@@ -18,9 +18,11 @@ out), and scores the declaration against the simulator's truth:
   order), |α| and |γ| — Y_p is parallel to Y_h exactly when both are zero;
 - lateral offset below 0.1 mm: |y| of O_p in the true {h}.
 
-Outputs in ``--out``: ``results.jsonl`` (the runner's, resumable), ``trials.csv`` (one row per
-trial, failures with their typed reason), ``summary.json``, ``summary.md``, ``residuals.png``
-(out-of-plane residuals and true angles over time for a few trials).
+Outputs, for one set in ``--out``, for several in ``<out>/<set>/``: ``results.jsonl`` (the
+runner's, resumable), ``settings.json``, ``trials.csv`` (one row per trial, failures with their
+typed reason), ``summary.json``, ``summary.md``, ``residuals.png`` (out-of-plane residuals and true
+angles over time for a few trials). At the end it prints each set's ``summary.md``, the files
+written and, last, one JSON line: the headline numbers (keyed by set for several sets).
 """
 
 from __future__ import annotations
@@ -43,6 +45,14 @@ from multipih.control.contact_adjustment import (
 )
 from multipih.control.search import PATTERNS, SearchConfig
 from multipih.exceptions import ConfigError
+from multipih.experiment.options import (
+    add_sets_argument,
+    existing,
+    per_set_args,
+    print_report,
+    set_folders,
+    sets_of,
+)
 from multipih.experiment.runner import add_force_new_argument, run_trials
 from multipih.geometry import PegHoleSet, equivalent_plane, load_set
 from multipih.geometry.derived import peg_plate_height_m
@@ -640,27 +650,91 @@ def spread_from_args(args: argparse.Namespace) -> TruthSpread:
     return TruthSpread(tilt_deg=args.tilt_spread)
 
 
+#: what one set's run writes in its folder
+OUTPUTS = (
+    "results.jsonl",
+    "settings.json",
+    "trials.csv",
+    "summary.json",
+    "summary.md",
+    "residuals.png",
+)
+#: the headline numbers of the final JSON line
+HEADLINE = (
+    "n_trials",
+    "success_rate",
+    "false_reached_rate",
+    "declaration_agreement_rate",
+    "time_mean_s",
+    "search_time_mean_s",
+    "peak_force_n",
+    "reasons",
+)
+
+
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--set", default="Q1", help="Q1, Q2, Q3 or a spec .toml (default Q1)")
-    parser.add_argument("--trials", type=int, default=100, help="trials (default 100)")
-    parser.add_argument("--out", required=True, help="output folder")
-    parser.add_argument("--drive", default="ur5e", choices=["ur5e", "wrist"])
+    add_sets_argument(
+        parser,
+        default=["Q1"],
+        alias=True,
+        what="several write one folder each, <out>/<set>/",
+    )
+    parser.add_argument("--trials", type=int, default=100, help="trials per set (default 100)")
+    parser.add_argument(
+        "--out",
+        required=True,
+        help="output folder (resumable): the set's, or holding <set>/ for several sets",
+    )
+    parser.add_argument(
+        "--drive", default="ur5e", choices=["ur5e", "wrist"], help="robot drive (default ur5e)"
+    )
     parser.add_argument("--processes", type=int, default=1, help="worker processes (default 1)")
     parser.add_argument("--seed", type=int, default=0, help="seed of the draws (default 0)")
-    parser.add_argument("--ideal-sensor", action="store_true", help="turn sensor noise off")
+    parser.add_argument(
+        "--ideal-sensor", action="store_true", help="turn sensor noise off (default: noise on)"
+    )
     parser.add_argument(
         "--budget", type=float, default=45.0, help="time budget per trial [s] (default 45)"
     )
     parser.add_argument(
         "--controller",
         default="{}",
-        help="JSON overrides of ContactAdjustmentConfig fields (default none)",
+        help="JSON object overriding ContactAdjustmentConfig fields, e.g. "
+        "'{\"press_down_n\": 3}' (default {}: none)",
     )
     add_spread_arguments(parser)
     add_force_new_argument(parser)
 
 
 def run(args: argparse.Namespace) -> int:
+    """Every set of ``--sets`` in turn, each into its folder (:func:`set_folders`)."""
+    from multipih._validate import check_int_min, check_positive, check_seed, config_overrides
+
+    # refuse bad arguments, for every set, before anything runs (a bad budget would fail every
+    # trial; a bad third set would stop the run after the first two)
+    check_int_min("--trials", args.trials, 1)
+    check_seed("--seed", args.seed)
+    check_positive("--budget", args.budget)
+    check_int_min("--processes", args.processes, 1)
+    spread = spread_from_args(args)
+    controller = config_overrides("--controller", args.controller, ContactAdjustmentConfig)
+    SearchConfig(pattern=args.search)
+    folders = set_folders("--sets", sets_of(args), args.out)
+    for set_name, _ in folders:  # the set's tilt range against its plates (check_tilt_range)
+        draw_specs(set_name, 1, args.seed, args.drive, spread, controller=controller)
+    headline: dict[str, dict[str, Any]] = {}
+    files: list[Path] = []
+    for set_name, folder in folders:
+        headline[set_name] = _run_set(per_set_args(args, set_name, folder))
+        files += existing(folder, OUTPUTS)
+    print_report([folder / "summary.md" for _, folder in folders], files)
+    line = next(iter(headline.values())) if len(headline) == 1 else headline
+    print(json.dumps(line, sort_keys=True))
+    return 0
+
+
+def _run_set(args: argparse.Namespace) -> dict[str, Any]:
+    """One set's run (``args.set``, ``args.out``); returns its headline numbers."""
     from multipih._validate import check_int_min, check_positive, check_seed, config_overrides
 
     # refuse bad arguments before anything runs (a bad budget would fail every trial)
@@ -720,22 +794,4 @@ def run(args: argparse.Namespace) -> int:
         "wall_s": time.perf_counter() - t0,
     }
     summary = write_outputs(out, results, meta)
-    print(
-        json.dumps(
-            {
-                k: summary[k]
-                for k in (
-                    "n_trials",
-                    "success_rate",
-                    "false_reached_rate",
-                    "declaration_agreement_rate",
-                    "time_mean_s",
-                    "search_time_mean_s",
-                    "peak_force_n",
-                    "reasons",
-                )
-            },
-            sort_keys=True,
-        )
-    )
-    return 0
+    return {k: summary[k] for k in HEADLINE}

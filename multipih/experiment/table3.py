@@ -33,7 +33,7 @@ from multipih.control.insertion import (
     METHODS,
     InsertionController,
 )
-from multipih.exceptions import DataFormatError
+from multipih.exceptions import ConfigError, DataFormatError
 from multipih.experiment.demonstrations import (
     DemoSet,
     TeacherConfig,
@@ -46,6 +46,7 @@ from multipih.experiment.demonstrations import (
     stage3_start,
     used_demos,
 )
+from multipih.experiment.options import add_sets_argument, check_sets, existing, print_report
 from multipih.experiment.runner import add_force_new_argument, run_trials, settings_from_args
 from multipih.geometry import PegHoleSet, load_set
 from multipih.learning import (
@@ -104,25 +105,59 @@ K_RANGE = range(1, 11)
 GROUPING = GroupingConfig(standardize=True, weight_by_prior=True)
 
 
+#: what a run writes in its folder, and per set
+OUTPUTS = ("results.jsonl", "settings.json", "summary.json", "table3.csv", "table3.md")
+SET_OUTPUTS = ("gmm_{}.md", "gmm_{}.npz", "fig_{}.png", "bic_{}.png")
+
+
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     add_force_new_argument(parser)
-    parser.add_argument("--sets", nargs="+", default=["Q1", "Q2", "Q3"])
-    parser.add_argument("--methods", nargs="+", default=list(METHODS), choices=list(METHODS))
-    parser.add_argument("--trials", type=int, default=40)
-    parser.add_argument("--out", type=Path, required=True)
-    parser.add_argument("--drive", choices=["ur5e", "wrist"], default="ur5e")
-    parser.add_argument("--processes", type=int, default=1)
-    parser.add_argument("--demos", type=Path, default=DEMOS_DIR, help="folder of <set>.npz")
-    parser.add_argument("--time-limit", type=float, default=30.0, help="per trial [s]")
-    parser.add_argument("--tilt-max-deg", type=float, default=10.0)
-    parser.add_argument("--offset-max-mm", type=float, default=0.5)
-    parser.add_argument("--seed", type=int, default=2026)
-    parser.add_argument("--segments", type=int, default=16, help="boxes per hole ring")
+    add_sets_argument(parser, default=["Q1", "Q2", "Q3"], what="all in the one --out")
+    parser.add_argument(
+        "--methods",
+        nargs="+",
+        default=list(METHODS),
+        choices=list(METHODS),
+        help=f"stage-3 methods (default {' '.join(METHODS)})",
+    )
+    parser.add_argument(
+        "--trials", type=int, default=40, help="trials per set and method (default 40)"
+    )
+    parser.add_argument("--out", type=Path, required=True, help="output folder (resumable)")
+    parser.add_argument(
+        "--drive", choices=["ur5e", "wrist"], default="ur5e", help="robot drive (default ur5e)"
+    )
+    parser.add_argument("--processes", type=int, default=1, help="worker processes (default 1)")
+    parser.add_argument(
+        "--demos",
+        type=Path,
+        default=DEMOS_DIR,
+        help="folder of <set>.npz demonstrations, recorded there if absent (default %(default)s)",
+    )
+    parser.add_argument(
+        "--time-limit", type=float, default=30.0, help="time limit per trial [s] (default 30)"
+    )
+    parser.add_argument(
+        "--tilt-max-deg",
+        type=float,
+        default=10.0,
+        help="residual tilt |θ| ~ U[0, this] with a random sign [deg] (default 10)",
+    )
+    parser.add_argument(
+        "--offset-max-mm",
+        type=float,
+        default=0.5,
+        help="X offset ~ U[-this, this] [mm] (default 0.5)",
+    )
+    parser.add_argument(
+        "--seed", type=int, default=2026, help="seed of the starts and the fit (default 2026)"
+    )
+    parser.add_argument("--segments", type=int, default=16, help="boxes per hole ring (default 16)")
     parser.add_argument(
         "--chamfer-mm",
         type=float,
         default=0.5,
-        help="hole-entry chamfer replacing the spec's 0 [mm]; the demos must match (0.5)",
+        help="hole-entry chamfer replacing the spec's 0 [mm]; the demos must match (default 0.5)",
     )
 
 
@@ -541,6 +576,29 @@ def _write_tables(out: Path, rows: list[dict[str, Any]], meta: dict[str, Any]) -
 
 
 def run(args: argparse.Namespace) -> int:
+    from multipih._validate import check_int_min, check_nonneg, check_positive, check_seed
+
+    # refuse bad arguments before anything runs (the fits take minutes)
+    check_int_min("--trials", args.trials, 1)
+    check_seed("--seed", args.seed)
+    check_int_min("--processes", args.processes, 1)
+    check_positive("--time-limit", args.time_limit)
+    check_nonneg("--tilt-max-deg", args.tilt_max_deg)
+    check_nonneg("--offset-max-mm", args.offset_max_mm)
+    check_int_min("--segments", args.segments, 8)
+    if args.segments > 256:
+        raise ConfigError(f"--segments: expected an int in [8, 256], got {args.segments!r}")
+    if args.chamfer_mm is not None:
+        check_nonneg("--chamfer-mm", args.chamfer_mm)
+    args.sets = check_sets("--sets", args.sets)
+    args.methods = check_sets("--methods", args.methods, what=f"methods ({', '.join(METHODS)})")
+    for set_name in args.sets:
+        load_set(set_name)
+    recorded = [  # demonstrations this run will record (absent now)
+        Path(args.demos) / f"{s}.npz"
+        for s in args.sets
+        if not (Path(args.demos) / f"{s}.npz").is_file()
+    ]
     out: Path = args.out
     out.mkdir(parents=True, exist_ok=True)
     t0 = time.perf_counter()
@@ -566,7 +624,8 @@ def run(args: argparse.Namespace) -> int:
         specs,
         out,
         processes=args.processes,
-        label="table3",
+        label=f"table3 ({len(args.sets)} sets × {len(args.methods)} methods × "
+        f"{args.trials} trials)",
         settings={"experiment": "table3", **settings_from_args(args)},
         force_new=getattr(args, "force_new", False),
     )
@@ -589,6 +648,7 @@ def run(args: argparse.Namespace) -> int:
     wall = time.perf_counter() - t0
     summary = {"meta": meta, "learning": learned, "rows": rows, "wall_s": wall, "fit_wall_s": t_fit}
     (out / "summary.json").write_text(json.dumps(summary, indent=2, default=str), encoding="utf-8")
-    print((out / "table3.md").read_text(encoding="utf-8"))
+    files = existing(out, [*OUTPUTS, *(f.format(s) for s in args.sets for f in SET_OUTPUTS)])
+    print_report([out / "table3.md"], files + [p for p in recorded if p.is_file()])
     print(f"wall time {wall:.0f} s (fit {t_fit:.0f} s)")
     return 0

@@ -1,0 +1,158 @@
+"""Pieces the experiments' command lines share: ``--sets`` (with ``--set`` as a deprecated alias),
+one output folder per set, and the closing report (the tables and the files written).
+
+Experiments that write one folder per set (``stage1``, ``estimation``) write into ``--out`` itself
+for one set and into ``<out>/<set>/`` for several (:func:`set_folders`).
+"""
+
+from __future__ import annotations
+
+import argparse
+from collections.abc import Iterable, Sequence
+from pathlib import Path
+from typing import Any
+
+from multipih.exceptions import ConfigError
+
+SETS_HELP = "Q1, Q2, Q3 or paths to spec .toml files"
+
+
+class _OneSet(argparse.Action):
+    """``--set X``: the deprecated spelling of ``--sets X`` (stores a one-set list)."""
+
+    def __call__(
+        self,
+        parser: argparse.ArgumentParser,
+        namespace: argparse.Namespace,
+        values: Any,
+        option_string: str | None = None,
+    ) -> None:
+        setattr(namespace, self.dest, [values])
+
+
+def add_sets_argument(
+    parser: argparse.ArgumentParser,
+    *,
+    default: Sequence[str] | None,
+    alias: bool = False,
+    what: str = "",
+) -> None:
+    """``--sets SET [SET ...]`` (``dest="sets"``); required when ``default`` is None.
+
+    Args:
+        default: the sets when the flag is absent, or None to require it.
+        alias: also accept ``--set SET`` (the older one-set flag, kept as a deprecated alias;
+            the two are mutually exclusive).
+        what: appended to the help (e.g. where the outputs of several sets go).
+    """
+    tail = f"; {what}" if what else ""
+    dflt = f" (default {' '.join(default)})" if default is not None else " (required)"
+    help_sets = f"one or several sets: {SETS_HELP}{tail}{dflt}"
+    if not alias:
+        parser.add_argument(
+            "--sets",
+            nargs="+",
+            metavar="SET",
+            default=list(default) if default is not None else None,
+            required=default is None,
+            help=help_sets,
+        )
+        return
+    group = parser.add_mutually_exclusive_group(required=default is None)
+    group.add_argument(
+        "--sets",
+        nargs="+",
+        metavar="SET",
+        default=list(default) if default is not None else None,
+        help=help_sets,
+    )
+    group.add_argument(
+        "--set",
+        dest="sets",
+        action=_OneSet,
+        metavar="SET",
+        default=argparse.SUPPRESS,
+        help="alias of --sets (deprecated): one set",
+    )
+
+
+def sets_of(args: argparse.Namespace) -> list[str]:
+    """The sets of a run: ``args.sets``, or ``[args.set]`` from a namespace built the older way."""
+    sets = getattr(args, "sets", None)
+    if sets is None and getattr(args, "set", None) is not None:
+        sets = [args.set]
+    if isinstance(sets, str):
+        sets = [sets]
+    return check_sets("--sets", sets)
+
+
+def check_sets(name: str, sets: Any, what: str = f"sets ({SETS_HELP})") -> list[str]:
+    """A non-empty list of distinct set names or paths (or, with ``what``, of other names).
+
+    Raises:
+        ConfigError: empty, not a list, or a value given twice (naming ``name``).
+    """
+    if not isinstance(sets, (list, tuple)) or not sets:
+        raise ConfigError(f"{name}: expected one or more {what}, got {sets!r}")
+    out = [str(s) for s in sets]
+    twice = sorted({s for s in out if out.count(s) > 1})
+    if twice:
+        raise ConfigError(f"{name}: expected distinct values, got {twice} more than once in {out}")
+    return out
+
+
+def set_folders(name: str, sets: Sequence[str], out: str | Path) -> list[tuple[str, Path]]:
+    """(set, output folder) for each set: ``out`` itself for one set, ``out/<set name>/`` for
+    several (the set's ``name``, so ``Q1`` or the ``name`` in a spec file). Loads every set first,
+    so a bad spec file is refused before anything runs; creates nothing.
+
+    Raises:
+        SpecError: a set that does not load.
+        ConfigError: two sets with the same name (their folders would collide).
+    """
+    from multipih.geometry import load_set
+
+    sets = check_sets(name, list(sets))
+    names = [load_set(s).name for s in sets]
+    if len(sets) == 1:
+        return [(sets[0], Path(out))]
+    seen: dict[str, str] = {}
+    for s, n in zip(sets, names, strict=True):
+        if n in seen:
+            raise ConfigError(
+                f"{name}: expected sets with distinct names (one folder <out>/<name> each), got "
+                f"{seen[n]!r} and {s!r} both named {n!r}"
+            )
+        if n in ("", ".", "..") or Path(n).name != n:
+            raise ConfigError(f"{name}: set {s!r} has the name {n!r}, not usable as a folder name")
+        seen[n] = s
+    return [(s, Path(out) / n) for s, n in zip(sets, names, strict=True)]
+
+
+def per_set_args(args: argparse.Namespace, set_name: str, out: Path) -> argparse.Namespace:
+    """A copy of ``args`` for one set, as the one-set commands had it: ``set`` (no ``sets``) and
+    that set's ``out`` (so a run's recorded settings are the same as before ``--sets``)."""
+    d = dict(vars(args))
+    d.pop("sets", None)
+    d["set"] = set_name
+    d["out"] = str(out)
+    return argparse.Namespace(**d)
+
+
+def existing(folder: str | Path, names: Iterable[str]) -> list[Path]:
+    """``folder/name`` for the names that exist (the files a run wrote there)."""
+    root = Path(folder)
+    return [root / n for n in names if (root / n).exists()]
+
+
+def print_report(tables: Iterable[Path], files: Iterable[Path | str]) -> None:
+    """Print each table file (markdown) and then the list of files written (paths, or a line
+    such as ``<out>/episodes/ (40 episode files)``)."""
+    for t in tables:
+        if t.is_file():
+            print(t.read_text(encoding="utf-8").rstrip("\n"))
+            print()
+    files = list(files)
+    print(f"files written ({len(files)}):")
+    for f in files:
+        print(f"  {f}")

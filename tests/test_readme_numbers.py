@@ -1,0 +1,28 @@
+"""The README's result tables are the committed summary files' tables, row for row."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parent.parent
+README = (ROOT / "README.md").read_text(encoding="utf-8")
+
+#: generated table -> which of its lines are data rows
+TABLES = {
+    "results/pipeline/pipeline.md": lambda ln: ln.startswith("| Q"),
+    "results/stage1/table.md": lambda ln: ln.startswith("| Q"),
+    "results/seed004/table.md": lambda ln: ln.startswith("| multipih"),
+}
+
+
+@pytest.mark.parametrize("table", sorted(TABLES))
+def test_every_row_of_the_summary_table_is_in_the_readme(table: str) -> None:
+    path = ROOT / table
+    if not path.is_file():
+        pytest.skip(f"{table} not committed")
+    rows = [ln for ln in path.read_text(encoding="utf-8").splitlines() if TABLES[table](ln)]
+    assert rows, f"{table} has no data rows"
+    missing = [r for r in rows if r not in README]
+    assert not missing, f"README is out of date with {table}: {missing}"
