@@ -791,7 +791,9 @@ def _run_set(args: argparse.Namespace) -> dict[str, Any]:
         "criteria": asdict(Stage1Criteria()),
         "controller": asdict(ContactAdjustmentConfig(**controller)),
         "budget_s": args.budget,
-        "wall_s": time.perf_counter() - t0,
+        # a resumed run's call is short: the trials' own wall times say what the run cost
+        "wall_s_this_call": time.perf_counter() - t0,
+        "trial_wall_s_sum": float(sum(float(r.get("wall_s", 0.0)) for r in results)),
     }
     summary = write_outputs(out, results, meta)
     return {k: summary[k] for k in HEADLINE}
