@@ -119,7 +119,7 @@ def test_the_search_gives_up_on_its_budget() -> None:
     assert s.elapsed_s == pytest.approx(1.0, abs=0.01)
 
 
-def test_the_directed_search_is_compliant_across_and_weaves_when_the_span_is_wide() -> None:
+def test_the_directed_search_is_compliant_across_and_combs_the_span_when_it_is_wide() -> None:
     s = TopFaceSearch(SearchConfig(), PRIOR, DT)
     # a hole's side edge pushing the tip towards the hole's axis (+Y): it follows
     p = _drive(s, lambda p: _face(5.0) + np.array([0, 1.5, 0, 0, 0, 0]), 2.0)
@@ -129,17 +129,30 @@ def test_the_directed_search_is_compliant_across_and_weaves_when_the_span_is_wid
     )
     w = TopFaceSearch(SearchConfig(), wide, DT)
     assert w.weave_m == pytest.approx(0.5 * 0.014 - 0.5 * 0.005005)
-    ys = []
+    pts = []
     w.start(0.0, UP)
     q = np.zeros(3)
-    for k in range(round(20.0 / DT)):
-        inc, st = w.step(k * DT, _face(5.0), 0.0, UP)
+    for k in range(round(60.0 / DT)):
+        # friction opposes the sweep across; the compliance must not follow it (or the sweep
+        # shrinks)
+        v = pts[-1] - pts[-2] if len(pts) > 1 else np.zeros(3)
+        fy = -0.39 * 5.0 * np.sign(v[1]) if abs(v[1]) > 1e-9 else 0.0
+        inc, st = w.step(k * DT, _face(5.0) + np.array([0, fy, 0, 0, 0, 0]), 0.0, UP)
         q = q + inc[:3]
-        ys.append(q[1])
+        pts.append(q.copy())
         if st is not SearchStatus.RUNNING:
             break
-    assert max(ys) == pytest.approx(w.weave_m, abs=2e-5)
-    assert min(ys) == pytest.approx(-w.weave_m, abs=2e-5)
+    P = np.array(pts)
+    assert P[:, 1].max() == pytest.approx(w.weave_m, abs=2e-4)  # reversal: one step of lag
+    assert P[:, 1].min() == pytest.approx(-w.weave_m, abs=2e-4)
+    # the landing station is swept both ways before the first step outward
+    first_out = int(np.argmax(P[:, 0] > 1e-6))
+    assert P[:first_out, 1].max() > 0.99 * w.weave_m
+    assert P[:first_out, 1].min() < -0.99 * w.weave_m
+    # and the steps outward are one pitch each
+    xs = np.unique(w._comb[:, 0])
+    assert np.allclose(np.diff(xs)[:-1], w.pitch_m) and xs[-1] == pytest.approx(w.max_travel_m)
+    assert P[-1, 0] == pytest.approx(w.max_travel_m, abs=1e-5)  # it went all the way out
 
 
 def test_bad_search_settings_name_the_field() -> None:

@@ -274,3 +274,20 @@ def test_bad_deviation_is_refused() -> None:
     with pytest.raises(ConfigError, match=r"grasp_rot_x_rad: expected \|value\| <= 80°"):
         InitialDeviation(grasp_rot_x_rad=2.0)
     _ = small_set  # imported for other tests
+
+
+def test_a_tip_through_the_top_face_outside_the_holes_ends_the_episode(tiny_wrist_sim) -> None:
+    """The scene models the top face only around the holes (ring boxes): a tip pushed down
+    outside them would sink through a plate that is solid in reality — a typed stop, not a
+    silent wrong episode."""
+    from multipih.sim import InitialDeviation, OutcomeKind, PoseIncrement
+
+    sim = tiny_wrist_sim
+    l = sim.peg_set.peg_length_m
+    obs = sim.reset(0, InitialDeviation(start_h_m=(0.045, 0.0, l + 0.001)))
+    down = PoseIncrement(np.array([0.0, 0.0, -4e-6, 0.0, 0.0, 0.0]))  # 2 mm/s
+    while not sim.done and obs.t_s < 3.0:
+        obs = sim.step(down)
+    assert sim.outcome.kind is OutcomeKind.UNSTABLE, sim.outcome
+    assert "below the top face outside every hole" in sim.outcome.message
+    assert obs.t_s < 1.5  # 1 mm of gap + 1 mm below the face at 2 mm/s, plus the stop

@@ -8,8 +8,9 @@ position by the most the tolerances can put them outward, so they land *in* thei
 - ``"directed"`` (default): slide outward (+X of {p̄} across the hole axis) at a constant press
   along the hole axis, compliant across (Y follows the lateral force: a tip whose rim rests on
   a hole's side edge is pushed towards the hole's axis and drops in — held at its Y, a tilted tip
-  cannot fit the hole's mouth) and weaving across when the tolerances put the tips further aside
-  than the hole can catch, until the force against the motion says the tips are **blocked** by a
+  cannot fit the hole's mouth) and, when the tolerances put the tips further aside than the hole
+  can catch, sweeping across the whole span at the landing and at every step of 0.8 R outward
+  (a comb), until the force against the motion says the tips are **blocked** by a
   hole's outward rim (the constrained state's N1 contact). A tip on the top face slides freely
   (friction
   only), drops along the axis where its lowest (outward) edge passes into the hole, and is then
@@ -93,7 +94,10 @@ class SearchConfig:
             mouths and will meet a rim) [m/s].
         press_n: the press along the hole axis [N].
         mass_kg, damping_ns_m: the axial force-tracking admittance [kg, N·s/m].
-        max_axial_speed_m_s: its speed limit [m/s].
+        max_axial_speed_m_s: its speed limit [m/s]: the approach speed, at which the robot is
+            known to make contact safely. A tip that slides off the face into its hole makes the
+            press lose its contact; at 5 mm/s the plate then met the constrained state's wedge
+            with 67 N (seed 004's ±5 mm scenario, Q1 seed 4017).
         settle_s: hold still this long at the start so the press settles [s].
         damping_across_ns_m: the directed search's compliance across its motion (force
             tracking f_y = 0 with this damping) [N·s/m].
@@ -103,8 +107,8 @@ class SearchConfig:
         block_filter_s: low-pass time constant of the lateral force for the block test [s].
         drop_m: a fall along the axis below the search's start height by more than this is a
             drop [m] (the top face is flat: a tip that slides on it keeps its height).
-        pitch_fraction: the spiral's pitch and the weave's advance per sweep, as a fraction of
-            the hole radius (a hole disc of radius R cannot slip between two passes).
+        pitch_fraction: the spiral's pitch and the weave's advance between sweeps, as a
+            fraction of the hole radius (a hole disc of radius R cannot slip between two passes).
         budget_s: the search's time budget [s]; ``None`` = the time to cover the belief's
             span at ``speed_m_s`` (directed: the outward travel, weaving included; spiral: the
             area) × 1.5 + 3 s.
@@ -116,7 +120,7 @@ class SearchConfig:
     press_n: float = 5.0
     mass_kg: float = 3.0
     damping_ns_m: float = 1500.0
-    max_axial_speed_m_s: float = 0.005
+    max_axial_speed_m_s: float = 0.002
     damping_across_ns_m: float = 1500.0
     settle_s: float = 0.3
     block_margin_n: float = 2.5
@@ -147,16 +151,6 @@ class SearchConfig:
             check_positive("budget_s", self.budget_s)
 
 
-def _triangle(u: float) -> float:
-    """A triangle wave of period 1: 0 at 0, +1 at 1/4, −1 at 3/4."""
-    f = u - math.floor(u)
-    if f < 0.25:
-        return 4.0 * f
-    if f < 0.75:
-        return 2.0 - 4.0 * f
-    return 4.0 * f - 4.0
-
-
 class TopFaceSearch:
     """The search's state machine; the stage-1 controller runs it from the first contact.
 
@@ -180,6 +174,7 @@ class TopFaceSearch:
         self.weave_m = max(0.0, 0.5 * prior.span_y_m - 0.5 * R)
         # outward travel: from the inward-most landing to the outward rim of the hole
         self.max_travel_m = prior.span_x_m + 2.0 * R
+        self._comb = self._comb_vertices() if self.weave_m > 0.0 else np.zeros((0, 2))
         self.budget_s = config.budget_s if config.budget_s is not None else self._budget()
         self._alpha = 1.0 - math.exp(-dt_s / config.block_filter_s)
         self.reset()
@@ -190,13 +185,11 @@ class TopFaceSearch:
             # area of a disc that holds the span's box, swept at pitch p: A / p / v
             r = 0.5 * math.hypot(self.max_travel_m, self.prior.span_y_m) + self.pitch_m
             length = math.pi * r * r / self.pitch_m
+        elif self.weave_m > 0.0:
+            length = float(np.sum(np.linalg.norm(np.diff(self._comb, axis=0), axis=1)))
+            length += self.weave_m
         else:
-            sweeps = self.max_travel_m / self.pitch_m
-            length = (
-                math.hypot(self.max_travel_m, 2.0 * self.weave_m * sweeps)
-                if self.weave_m > 0.0
-                else self.max_travel_m
-            )
+            length = self.max_travel_m
         return 1.5 * length / c.speed_m_s + c.settle_s + 3.0
 
     def reset(self) -> None:
@@ -214,6 +207,7 @@ class TopFaceSearch:
         self._h_min = math.inf
         self._pos = np.zeros(2)
         self._phi = 0.0
+        self._leg = 0
         self._ex = np.array([1.0, 0.0, 0.0])
         self._ey = np.array([0.0, 1.0, 0.0])
 
@@ -251,10 +245,33 @@ class TopFaceSearch:
         if self.weave_m <= 0.0:
             self.travel_m += ds
             return np.array([self.travel_m, 0.0])
-        slope = 2.0 * self.weave_m / self.pitch_m  # |dy/dx| of the weave
-        self.travel_m += ds / math.sqrt(1.0 + slope * slope)
-        u = self.travel_m / (2.0 * self.pitch_m)
-        return np.array([self.travel_m, self.weave_m * _triangle(u)])
+        # the comb: a full sweep across at each station, then a step of pitch_m outward
+        p = self._pos.copy()
+        while ds > 1e-15 and self._leg < len(self._comb):
+            goal = self._comb[self._leg]
+            d = goal - p
+            n = float(np.linalg.norm(d))
+            if n <= ds:
+                p, ds = goal.copy(), ds - n
+                self._leg += 1
+            else:
+                p, ds = p + d * (ds / n), 0.0
+        self.travel_m = float(p[0])
+        return p
+
+    def _comb_vertices(self) -> np.ndarray:
+        """(0, 0) → (0, +A) → (0, −A) → (Δ, −A) → (Δ, +A) → (2Δ, +A) → …: every station
+        swept across the whole span (the landing station included, both ways)."""
+        A, step = self.weave_m, self.pitch_m
+        n = math.ceil(self.max_travel_m / step)
+        pts = [(0.0, A), (0.0, -A)]
+        side = -A
+        for k in range(1, n + 1):
+            x = min(k * step, self.max_travel_m)
+            pts.append((x, side))
+            side = -side
+            pts.append((x, side))
+        return np.array(pts)
 
     def step(
         self, t_s: float, wrench_pbar: np.ndarray, height_m: float, up_pbar: np.ndarray
@@ -313,8 +330,13 @@ class TopFaceSearch:
         self.path_m += float(np.linalg.norm(d))
         inc[:3] += d[0] * self._ex + d[1] * self._ey
         if directed:
-            # compliant across: move along the measured push of a hole's edge (f_y → 0)
-            v_y = float(np.clip(f @ self._ey / c.damping_across_ns_m, -c.speed_m_s, c.speed_m_s))
+            # compliant across: move along the measured push of a hole's edge (f_y → 0), less
+            # the friction the path's own motion across makes (it opposes the sweep: followed,
+            # it would shrink the weave)
+            n = float(np.linalg.norm(d))
+            f_fric = -self.prior.friction * c.press_n * (d[1] / n) if n > 0.0 else 0.0
+            f_y = float(f @ self._ey) - f_fric
+            v_y = float(np.clip(f_y / c.damping_across_ns_m, -c.speed_m_s, c.speed_m_s))
             inc[:3] += self._ey * v_y * self.dt_s
         return inc, self.status
 

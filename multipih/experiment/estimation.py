@@ -62,9 +62,7 @@ from multipih.estimation.friction import MIN_FRICTION_SAMPLES
 from multipih.exceptions import ConfigError, EstimationError
 from multipih.experiment.options import (
     add_sets_argument,
-    existing,
-    per_set_args,
-    print_report,
+    run_sets,
     set_folders,
     sets_of,
 )
@@ -741,13 +739,7 @@ def run(args: argparse.Namespace) -> int:
     folders = set_folders("--sets", sets_of(args), args.out)
     for set_name, _ in folders:
         _theta_range(args, load_set(set_name))
-    headline: dict[str, dict[str, Any]] = {}
-    files: list[Path] = []
-    for set_name, folder in folders:
-        headline[set_name] = _run_set(per_set_args(args, set_name, folder))
-        files += existing(folder, OUTPUTS)
-    print_report([folder / "table.md" for _, folder in folders], files)
-    out = next(iter(headline.values())) if len(headline) == 1 else headline
+    out = run_sets(args, folders, _run_set, OUTPUTS, "table.md")
     print(json.dumps(out, indent=2))
     return 0
 

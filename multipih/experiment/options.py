@@ -8,7 +8,7 @@ for one set and into ``<out>/<set>/`` for several (:func:`set_folders`).
 from __future__ import annotations
 
 import argparse
-from collections.abc import Iterable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -156,3 +156,22 @@ def print_report(tables: Iterable[Path], files: Iterable[Path | str]) -> None:
     print(f"files written ({len(files)}):")
     for f in files:
         print(f"  {f}")
+
+
+def run_sets(
+    args: argparse.Namespace,
+    folders: Sequence[tuple[str, Path]],
+    run_set: Callable[[argparse.Namespace], dict[str, Any]],
+    outputs: Iterable[str],
+    table_name: str,
+) -> dict[str, Any]:
+    """Run ``run_set`` once per (set, folder), print every folder's ``table_name`` and the files
+    written; returns the one set's headline, or the headlines keyed by set."""
+    names = list(outputs)
+    headline: dict[str, dict[str, Any]] = {}
+    files: list[Path] = []
+    for set_name, folder in folders:
+        headline[set_name] = run_set(per_set_args(args, set_name, folder))
+        files += existing(folder, names)
+    print_report([folder / table_name for _, folder in folders], files)
+    return next(iter(headline.values())) if len(headline) == 1 else headline

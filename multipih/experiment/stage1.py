@@ -47,9 +47,7 @@ from multipih.control.search import PATTERNS, SearchConfig
 from multipih.exceptions import ConfigError
 from multipih.experiment.options import (
     add_sets_argument,
-    existing,
-    per_set_args,
-    print_report,
+    run_sets,
     set_folders,
     sets_of,
 )
@@ -722,13 +720,7 @@ def run(args: argparse.Namespace) -> int:
     folders = set_folders("--sets", sets_of(args), args.out)
     for set_name, _ in folders:  # the set's tilt range against its plates (check_tilt_range)
         draw_specs(set_name, 1, args.seed, args.drive, spread, controller=controller)
-    headline: dict[str, dict[str, Any]] = {}
-    files: list[Path] = []
-    for set_name, folder in folders:
-        headline[set_name] = _run_set(per_set_args(args, set_name, folder))
-        files += existing(folder, OUTPUTS)
-    print_report([folder / "summary.md" for _, folder in folders], files)
-    line = next(iter(headline.values())) if len(headline) == 1 else headline
+    line = run_sets(args, folders, _run_set, OUTPUTS, "summary.md")
     print(json.dumps(line, sort_keys=True))
     return 0
 

@@ -54,6 +54,10 @@ def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     )
 
 
+#: a tip centre this far below the top face must be in a hole (else it went through the plate)
+_THROUGH_DEPTH_M = 1e-3
+
+
 @dataclass(frozen=True)
 class SimSetup:
     """Everything that defines a simulator instance (and goes into result files)."""
@@ -460,6 +464,19 @@ class Sim:
         lateral = np.linalg.norm(rel - np.outer(depth, self._z_holes), axis=1)
         return depth, lateral
 
+    def _through_the_top_face(self, depth: np.ndarray) -> int | None:
+        """The first peg whose tip centre is below the top face while no hole is under it
+        (farther than R + chamfer + 0.5 mm from every hole's axis), else ``None``."""
+        d = self.data
+        R = d.xmat[self._bid_plate].reshape(3, 3)
+        tips = self._tips_b @ R.T + d.xpos[self._bid_plate]
+        rel = self._holes_world[None, :, :] - tips[:, None, :]
+        along = rel @ self._z_holes
+        lateral = np.linalg.norm(rel - along[..., None] * self._z_holes, axis=2).min(axis=1)
+        reach = self.peg_set.hole_radius_m + self.peg_set.chamfer_mm * 1e-3 + 5e-4
+        bad = np.flatnonzero((depth > _THROUGH_DEPTH_M) & (lateral > reach))
+        return int(bad[0]) if bad.size else None
+
     def _max_penetration(self) -> float:
         d = self.data
         if d.ncon == 0:
@@ -497,6 +514,17 @@ class Sim:
             )
             return
         depth, _ = self._peg_state()
+        if float(depth.max()) > _THROUGH_DEPTH_M:
+            k = self._through_the_top_face(depth)
+            if k is not None:
+                self._outcome = Outcome(
+                    OutcomeKind.UNSTABLE,
+                    t,
+                    f"peg {k}'s tip went {depth[k] * 1e3:.1f} mm below the top face outside every "
+                    "hole: the scene models the hole plate's top face only around the holes (its "
+                    "ring boxes), so the plate is not solid there",
+                )
+                return
         if (
             cfg.stop_on_success
             and float(depth.min()) >= self.peg_set.peg_length_m - cfg.success_tolerance_m
