@@ -18,6 +18,7 @@ import csv
 import json
 import platform
 import time
+from collections.abc import Callable, Iterable
 from importlib.metadata import version
 from pathlib import Path
 
@@ -97,51 +98,49 @@ def write_table(root: Path, sets: list[str]) -> str:
             w.writerow(r)
     head = "| | " + " | ".join(LABELS[k] for k in SEED004_SCENARIOS) + " |"
     sep = "|---" * (len(SEED004_SCENARIOS) + 1) + "|"
-    lines = ["**Success rate**", "", head, sep]
     by = {(r["set"], r["scenario"]): r for r in rows}
+
+    def row(label: str, s: str, cell: Callable[[dict], str]) -> str:
+        cells = [cell(by[(s, k)]) if (s, k) in by else "—" for k in SEED004_SCENARIOS]
+        return f"| {label} | " + " | ".join(cells) + " |"
+
+    def paper(cells: Iterable[str]) -> str:
+        return "| SAC-SV (seed 004) | " + " | ".join(cells) + " |"
+
+    lines = ["**Success rate**", "", head, sep]
     for s in sets:
-        cells = []
-        for scn in SEED004_SCENARIOS:
-            got = by.get((s, scn))
-            cells.append(
-                f"{100 * got['success_rate']:.0f} % ({got['successes']}/{got['trials']})"
-                if got
-                else "—"
+        lines.append(
+            row(
+                f"multipih, {s}",
+                s,
+                lambda r: f"{100 * r['success_rate']:.0f} % ({r['successes']}/{r['trials']})",
             )
-        lines.append(f"| multipih, {s} | " + " | ".join(cells) + " |")
-    lines.append(
-        "| SAC-SV (seed 004) | "
-        + " | ".join(f"{SEED004_SAC_SV_SR[k]} %" for k in SEED004_SCENARIOS)
-        + " |"
-    )
+        )
+    lines.append(paper(f"{SEED004_SAC_SV_SR[k]} %" for k in SEED004_SCENARIOS))
     lines += ["", "**Time, mean ± std of the successes [s]**", "", head, sep]
     for s in sets:
-        cells = []
-        for scn in SEED004_SCENARIOS:
-            got = by.get((s, scn))
-            cells.append(
-                f"{got['cycle_time_mean_s']:.1f} ± {got['cycle_time_std_s']:.1f}" if got else "—"
+        lines.append(
+            row(
+                f"multipih, {s}: whole cycle",
+                s,
+                lambda r: f"{r['cycle_time_mean_s']:.1f} ± {r['cycle_time_std_s']:.1f}",
             )
-        lines.append(f"| multipih, {s}: whole cycle | " + " | ".join(cells) + " |")
-        cells = []
-        for scn in SEED004_SCENARIOS:
-            got = by.get((s, scn))
-            cells.append(
-                f"{got['stage1_time_mean_s']:.1f} ({got['search_time_mean_s']:.1f})" if got else "—"
+        )
+        lines.append(
+            row(
+                f"multipih, {s}: stage 1 (search)",
+                s,
+                lambda r: f"{r['stage1_time_mean_s']:.1f} ({r['search_time_mean_s']:.1f})",
             )
-        lines.append(f"| multipih, {s}: stage 1 (search) | " + " | ".join(cells) + " |")
+        )
     lines.append(
-        "| SAC-SV (seed 004) | "
-        + " | ".join(f"{m:.2f} ± {sd:.2f}" for m, sd in (SAC_SV_TIME[k] for k in SEED004_SCENARIOS))
-        + " |"
+        paper(f"{m:.2f} ± {sd:.2f}" for m, sd in (SAC_SV_TIME[k] for k in SEED004_SCENARIOS))
     )
     lines += ["", '**Safety**: false "reached" / stage-1 force-limit stops', "", head, sep]
     for s in sets:
-        cells = []
-        for scn in SEED004_SCENARIOS:
-            got = by.get((s, scn))
-            cells.append(f"{got['false_reached']} / {got['stage1_force_limit']}" if got else "—")
-        lines.append(f"| multipih, {s} | " + " | ".join(cells) + " |")
+        lines.append(
+            row(f"multipih, {s}", s, lambda r: f"{r['false_reached']} / {r['stage1_force_limit']}")
+        )
     fails = []
     for r in rows:
         for k, v in r.get("failures", {}).items():

@@ -204,7 +204,6 @@ class TopFaceSearch:
         self._f_lat = np.zeros(3)
         self._v_ax = 0.0
         self._h0: float | None = None
-        self._h_min = math.inf
         self._pos = np.zeros(2)
         self._phi = 0.0
         self._leg = 0
@@ -312,7 +311,6 @@ class TopFaceSearch:
             return inc, self.status
         if self._h0 is None:
             self._h0 = float(height_m)
-        self._h_min = min(self._h_min, float(height_m))
         if self.t_drop_s is None and self._h0 - height_m > c.drop_m:
             self.t_drop_s = float(t_s)
             if c.pattern == "spiral":
