@@ -1,6 +1,7 @@
 """The three-stage strategy as one controller: stage 1 → stage 2 → stage 3.
 
 1. **Contact adjustment** (:class:`~multipih.control.ContactAdjustmentController`): approach,
+   search the top face for the holes from the belief's prior (:mod:`multipih.control.search`),
    adjust to the symmetric constrained state, declare it from measurements.
 2. **Estimation and compensation** (the protocol measured in docs/estimation.md): press 10 N
    straight down in {p̄}, then *rock* — turn slowly about Y_p̄ (0.1 rad/s) so the two contacts
