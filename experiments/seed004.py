@@ -176,6 +176,9 @@ def main(argv: list[str] | None = None) -> None:
             for scn in args.scenarios:
                 run_one(root / s / scn, s, scn, n, args)
     text = write_table(root, args.sets)
+    print(text)
+    if args.table_only:
+        return  # the runs' own record (run.json) stays as the runs wrote it
     meta = {
         "command": "python experiments/seed004.py "
         + " ".join(f"--{k.replace('_', '-')} {v}" for k, v in vars(args).items() if v),
@@ -185,7 +188,6 @@ def main(argv: list[str] | None = None) -> None:
         "versions": {p: version(p) for p in ("mujoco", "numpy", "scipy", "pin")},
     }
     (root / "run.json").write_text(json.dumps(meta, indent=1), encoding="utf-8")
-    print(text)
 
 
 if __name__ == "__main__":
