@@ -587,11 +587,6 @@ class ContactAdjustmentController(Controller):
         self._push = np.clip(p, -self._push_max, self._push_max)
         return self._push
 
-    def _height_m(self, obs: Observation) -> float:
-        """O_p̄'s height above the nominal top face, along the nominal hole axis [m]."""
-        d = obs.T_world_pbar[:3, 3] - self.T_world_h[:3, 3]
-        return float(d @ self.T_world_h[:3, 2])
-
     def _start_search(self, obs: Observation) -> None:
         if self._search is None:
             raise ConfigError("search: no prior was given")
@@ -605,7 +600,10 @@ class ContactAdjustmentController(Controller):
         srch = self._search
         if srch is None:
             raise ConfigError("search: no prior was given")
-        inc, status = srch.step(obs.t_s, obs.wrench_pbar, self._height_m(obs), self._up_pbar)
+        # the search only translates, so the pivot's height (O_p̄ before the first seat) falls
+        # exactly as much as any point of the plate: its drop test is relative
+        height = self._pivot_height(obs)
+        inc, status = srch.step(obs.t_s, obs.wrench_pbar, height, self._up_pbar)
         if status is SearchStatus.RUNNING:
             self._v = inc / self.config.dt_s
             return PoseIncrement(inc)
