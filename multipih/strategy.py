@@ -44,7 +44,7 @@ from multipih.estimation import (
 )
 from multipih.exceptions import ConfigError, EstimationError
 from multipih.geometry import PegHoleSet
-from multipih.geometry.transforms import inv_T, make_T, rot_y_angle_rad, roty, so3_exp
+from multipih.geometry.transforms import inv_T, make_T, rot_y_angle_rad, roty, rotz, so3_exp
 from multipih.model.scene import SceneInfo
 from multipih.sim.motion import CartesianMove, MotionLimits
 from multipih.sim.types import Command, Observation, PoseIncrement, PoseTarget
@@ -56,6 +56,10 @@ class Stage(enum.Enum):
     STAGE3 = "stage3"
     RETRACT = "retract"
     DONE = "done"
+
+
+#: the hole axes stages 2 and 3 can work in (StrategyConfig.hole_axes)
+HOLE_AXES = ("measured", "nominal")
 
 
 @dataclass(frozen=True)
@@ -100,6 +104,13 @@ class StrategyConfig:
             entry press (``InsertionConfig.press_out_n``) slides the plate off it into the
             two-point contact. The default covers the compensation's lateral error (~0.1–0.3
             mm from a 0.5° error of θ̂) [m].
+        hole_axes: which hole axes stages 2 and 3 work in. ``"measured"`` (default): the CAD
+            hole frame turned about its Z by the yaw the robot reads off its own flange in the
+            constrained state (stage 1 turns the plate until both hull pegs sit on their
+            outward rims, so the plate's Y axis lies along the real holes' row; the flange's Y
+            is the plate's up to the grasp's out-of-plane error). ``"nominal"``: the CAD frame
+            as it is (a hole plate yawed by ψ then gets a compensation turn about the wrong
+            axis and a stage-3 frame off by ψ).
         motion: limits of the free-space moves.
         stage3: Algorithm 1's configuration.
         timeout_stage1_s, timeout_stage2_s, timeout_stage3_s: per-stage time limits [s].
@@ -134,6 +145,7 @@ class StrategyConfig:
     return_tilt_margin_deg: float = 2.5
     entry_tilt_deg: float = 3.0
     entry_offset_m: float = -0.0003
+    hole_axes: str = "measured"
     motion: MotionLimits = field(default_factory=lambda: MotionLimits(v_lin=0.03, v_rot=0.4))
     stage3: InsertionConfig = field(default_factory=lambda: InsertionConfig(press_out_n=2.0))
     timeout_stage1_s: float = 45.0
@@ -194,6 +206,8 @@ class StrategyConfig:
         check_range("return_tilt_margin_deg", self.return_tilt_margin_deg, 0.0, 10.0)
         check_range("entry_tilt_deg", self.entry_tilt_deg, 0.0, 10.0)
         check_range("entry_offset_m", self.entry_offset_m, -0.005, 0.005)
+        if self.hole_axes not in HOLE_AXES:
+            raise ConfigError(f"hole_axes: expected one of {HOLE_AXES}, got {self.hole_axes!r}")
         for name in (
             "timeout_stage1_s",
             "timeout_stage2_s",
@@ -270,7 +284,8 @@ class ThreeStageStrategy(Controller):
         self._search_before_s = 0.0
         self._fresh_stages_1_2()
         self._t_settle = 0.0
-        self._T_h_world = inv_T(self.info.T_world_h)
+        self._set_hole_frame(self.info.T_world_h)
+        self.hole_yaw_hat_rad = 0.0
         self._moves: Iterator[PoseTarget] | None = None
         self._stage3_started = False
         self._R_pbar_phat = np.eye(3)
@@ -398,6 +413,8 @@ class ThreeStageStrategy(Controller):
                 return self._abort(obs, f"stage 1: {self._stage1.failure}")
             if self._stage1.reached:
                 self._event(t, "constrained_state", residuals=self._stage1.residuals.tolist())
+                if c.hole_axes == "measured":
+                    self._measure_hole_yaw(obs)
                 self._enter(Stage.STAGE2, t, "lift" if c.tare_lift_m > 0 else "settle")
                 self._t_settle = t
             return cmd
@@ -413,7 +430,7 @@ class ThreeStageStrategy(Controller):
                 # out-of-plane corrections) from them. The reading is rotated into {p̂}, the
                 # commands back into {p̄}.
                 R_world_pbar = obs.T_world_pbar[:3, :3]
-                self._R_pbar_phat = R_world_pbar.T @ self.info.T_world_h[:3, :3]
+                self._R_pbar_phat = R_world_pbar.T @ self._T_world_hhat[:3, :3]
                 self._stage3.reset(self._in_phat(obs))
                 self._stage3_started = True
             return self._from_phat(self._stage3.step(self._in_phat(obs)))
@@ -453,8 +470,28 @@ class ThreeStageStrategy(Controller):
             )
         )
 
+    def _set_hole_frame(self, T_world_hhat: np.ndarray) -> None:
+        """The hole frame stages 2 and 3 work in (the CAD frame until a yaw is measured)."""
+        self._T_world_hhat = T_world_hhat.copy()
+        self._T_h_world = inv_T(self._T_world_hhat)
+
+    def _measure_hole_yaw(self, obs: Observation) -> None:
+        """Read the holes' yaw off the flange in the constrained state (see ``hole_axes``).
+
+        In the constrained state both hull pegs sit on their outward rims, so the plate's Y
+        axis runs along the real hull holes; the grasp tilts the plate about the flange's Y,
+        so Y_p̄ is that axis up to the grasp's out-of-plane error. Its heading in the CAD hole
+        plane is the yaw ψ̂; the frame keeps the CAD origin and Z.
+        """
+        T_h = self.info.T_world_h
+        y_h = T_h[:3, :3].T @ obs.T_world_pbar[:3, 1]
+        psi = math.atan2(-float(y_h[0]), float(y_h[1]))
+        self.hole_yaw_hat_rad = psi
+        self._set_hole_frame(T_h @ make_T(rotz(psi)))
+        self._event(obs.t_s, "hole_yaw", yaw_rad=psi)
+
     def _beta(self, obs: Observation) -> float:
-        """The robot's own rotation of {p̄} about Y relative to the nominal hole axes [rad]."""
+        """The robot's own rotation of {p̄} about Y relative to the hole axes [rad]."""
         return rot_y_angle_rad((self._T_h_world @ obs.T_world_pbar)[:3, :3])
 
     def _stage2(self, obs: Observation) -> Command:
@@ -567,7 +604,7 @@ class ThreeStageStrategy(Controller):
         beta_now = self._beta(obs)
         plate = theta_grasp + beta_now  # the plate's tilt now (estimated)
         l = self.peg_set.peg_length_m
-        T_h = self.info.T_world_h
+        T_h = self._T_world_hhat
         T0 = self._T_cmd.copy()
         # 1. lift along the hole axis so that the tips clear the plate through the turn
         lift = (
@@ -581,7 +618,8 @@ class ThreeStageStrategy(Controller):
         #    from the statics' offset of O_p at the plate tilt to the one at the entry tilt
         #    (plus the entry offset outward)
         entry = math.radians(c.entry_tilt_deg)
-        offset = float(root_offset_m(min(max(plate, 1e-3), 1.5), self.geometry))
+        g = self.geometry
+        offset = float(root_offset_m(min(max(plate, g.min_tilt_rad), 1.5), g))
         if entry > 0.0:
             offset -= float(root_offset_m(entry, self.geometry)) + c.entry_offset_m
         else:

@@ -10,7 +10,7 @@ import pytest
 from multipih.control.insertion import InsertionConfig
 from multipih.exceptions import ConfigError
 from multipih.geometry import load_set
-from multipih.geometry.transforms import make_T, roty, so3_exp
+from multipih.geometry.transforms import make_T, roty, rotz, so3_exp
 from multipih.model import SceneConfig, scene_info
 from multipih.sim.types import Observation, PoseIncrement
 from multipih.strategy import StrategyConfig, ThreeStageStrategy
@@ -99,3 +99,43 @@ def test_stage3_knows_its_start_is_a_few_mm_up():
     info = scene_info(peg_set, SceneConfig(drive="wrist"))
     cfg = StrategyConfig(stage3=InsertionConfig(method="A", contact_within_m=0.004))
     assert ThreeStageStrategy(cfg, peg_set, info)._stage3.config.contact_within_m == 0.004
+
+
+@pytest.mark.parametrize("psi_deg", [-7.0, 0.0, 4.5])
+def test_hole_yaw_is_read_off_the_flange_in_the_constrained_state(psi_deg: float) -> None:
+    """The flange of a plate seated in holes yawed by ψ (tilted by θ about its own Y) gives
+    ψ̂ = ψ; stage 2's β and stage 3's {p̂} are then taken from the yawed axes."""
+    st = _strategy()
+    T_h = st.info.T_world_h
+    psi, theta = math.radians(psi_deg), math.radians(38.0)
+    # in the constrained state the flange stands upright (β ≈ 0); the plate hangs at θ in it
+    T_pbar = T_h @ make_T(rotz(psi) @ roty(-0.01), np.array([0.001, -0.002, 0.03]))
+    obs = Observation(
+        t_s=1.0,
+        wrench_pbar=np.zeros(6),
+        T_world_flange=np.eye(4),
+        T_world_pbar=T_pbar,
+        q=np.zeros(6),
+        qd=np.zeros(6),
+    )
+    st._measure_hole_yaw(obs)
+    assert st.hole_yaw_hat_rad == pytest.approx(psi, abs=1e-12)
+    assert st._beta(obs) == pytest.approx(-0.01, abs=1e-12)
+    assert st.events[-1]["kind"] == "hole_yaw"
+    # the frame stages 2 and 3 work in: the CAD origin and Z, the measured heading
+    np.testing.assert_allclose(st._T_world_hhat[:3, :3], T_h[:3, :3] @ rotz(psi), atol=1e-12)
+    np.testing.assert_allclose(st._T_world_hhat[:3, 3], T_h[:3, 3], atol=1e-12)
+    # the compensation turns about the measured Y: the plate (tilted θ about Y_p̄) ends at the
+    # entry tilt about the yawed holes' Y, its Y still along them
+    st._T_cmd = T_pbar.copy()
+    st._plan_compensation(obs, theta)  # the plate stands at θ − 0.01 and turns to the entry tilt
+    assert st._moves is not None
+    last = list(st._moves)[-1].T_world_pbar
+    R_hhat_pbar = (T_h[:3, :3] @ rotz(psi)).T @ last[:3, :3]
+    entry = math.radians(st.config.entry_tilt_deg)
+    np.testing.assert_allclose(R_hhat_pbar, roty(entry - theta), atol=1e-9)
+
+
+def test_hole_axes_choice_is_checked() -> None:
+    with pytest.raises(ConfigError, match="hole_axes"):
+        StrategyConfig(hole_axes="cad")
