@@ -21,11 +21,11 @@ from typing import Any
 
 import numpy as np
 
-from multipih.experiment.pipeline import make_strategy, run_episode
+from multipih.experiment.pipeline import PIPELINE_SIM, make_strategy, run_episode
 from multipih.geometry import load_set
 from multipih.model import SceneConfig
 from multipih.scenario import draw_scenario
-from multipih.sim import Observation, SensorConfig, Sim, SimConfig
+from multipih.sim import Observation, SensorConfig, Sim
 from multipih.strategy import ThreeStageStrategy
 
 
@@ -83,7 +83,7 @@ def run(args: argparse.Namespace) -> int:
     check_seed("--seed", args.seed)
     writable_dir("--out", args.out)
     peg_set = load_set(args.set)
-    sim = Sim(peg_set, SceneConfig(drive=args.drive), SimConfig(time_limit_s=240.0), SensorConfig())
+    sim = Sim(peg_set, SceneConfig(drive=args.drive), PIPELINE_SIM, SensorConfig())
     scn = draw_scenario(peg_set, np.random.default_rng(args.seed))
     dev = scn.truth
     strategy = make_strategy(sim, seed=args.seed, belief=scn.belief)
@@ -126,6 +126,11 @@ def run(args: argparse.Namespace) -> int:
         f"error {row['theta_err_deg']:+.2f}°)"
     )
     print(f"  stage 3 (insertion):            {row['stage3_time_s']:6.2f} s")
+    if row["declared_inserted"]:
+        print(
+            f"  declared complete at t = {row['total_time_s']:.2f} s from its own measurements; "
+            f"the truth had every peg at full depth from t = {row['full_depth_t_s']:.2f} s"
+        )
     print(
         f"  outcome: {row['outcome']} at t = {row['total_time_s']:.2f} s ({row['message']}); "
         f"wall {wall:.1f} s"
@@ -152,6 +157,9 @@ def _print_json(row: dict[str, Any], path: Path | None, wall: float) -> None:
             {
                 "success": bool(row["success"]),
                 "outcome": row["outcome"],
+                "message": row["message"],
+                "declared_inserted": bool(row["declared_inserted"]),
+                "full_depth_t_s": _finite(row["full_depth_t_s"]),
                 "theta_true_deg": _finite(row["theta_true_deg"]),
                 "theta_est_deg": _finite(row["theta_est_deg"]),
                 "total_time_s": _finite(row["total_time_s"]),

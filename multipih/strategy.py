@@ -32,6 +32,7 @@ import numpy as np
 from multipih._validate import check_nonneg, check_positive, check_range
 from multipih.control.admittance import AdmittanceController, force_tracking_config
 from multipih.control.base import Controller
+from multipih.control.completion import CompletionConfig, CompletionDetector
 from multipih.control.contact_adjustment import ContactAdjustmentConfig, ContactAdjustmentController
 from multipih.control.insertion import InsertionConfig, InsertionController, Regressor
 from multipih.control.search import SearchConfig, Stage1Prior
@@ -113,7 +114,15 @@ class StrategyConfig:
             axis and a stage-3 frame off by ψ).
         motion: limits of the free-space moves.
         stage3: Algorithm 1's configuration.
+        completion: stage 3's own completion rule (:mod:`multipih.control.completion`): when it
+            holds, the strategy declares the insertion complete (:attr:`inserted`) and stops.
+            ``None``: the strategy never declares it (something else must end the episode, e.g.
+            a simulator that stops on its truth).
         timeout_stage1_s, timeout_stage2_s, timeout_stage3_s: per-stage time limits [s].
+        stage1_search_extends_timeout: stage 1's limit is ``timeout_stage1_s`` plus the top-face
+            search's own budget (derived from the belief: a wider belief plans a longer search,
+            ~22 s for ±2 mm, ~90 s for Q3's ±5 mm ±7°); ``False``: ``timeout_stage1_s`` alone
+            (a fixed limit then cuts a planned search short).
         retract_m: lift on an abort [m].
         stage2_retries: how many times a refused or flagged stage-2 estimate sends the plate back
             to stage 1 (lifted ``retry_lift_m`` off the contact, a fresh adjustment, a fresh
@@ -148,7 +157,9 @@ class StrategyConfig:
     hole_axes: str = "measured"
     motion: MotionLimits = field(default_factory=lambda: MotionLimits(v_lin=0.03, v_rot=0.4))
     stage3: InsertionConfig = field(default_factory=lambda: InsertionConfig(press_out_n=2.0))
+    completion: CompletionConfig | None = field(default_factory=CompletionConfig)
     timeout_stage1_s: float = 45.0
+    stage1_search_extends_timeout: bool = True
     timeout_stage2_s: float = 20.0
     timeout_stage3_s: float = 60.0
     retract_m: float = 0.02
@@ -163,6 +174,11 @@ class StrategyConfig:
             )
         if not isinstance(self.search, SearchConfig):
             raise ConfigError(f"search: expected SearchConfig, got {type(self.search).__name__}")
+        if self.completion is not None and not isinstance(self.completion, CompletionConfig):
+            raise ConfigError(
+                "completion: expected CompletionConfig or None, "
+                f"got {type(self.completion).__name__}"
+            )
         if not isinstance(self.stage3, InsertionConfig):
             raise ConfigError(f"stage3: expected InsertionConfig, got {type(self.stage3).__name__}")
         check_range("mu", self.mu, 0.0, 2.0, lo_open=True, hi_open=True)
@@ -185,6 +201,11 @@ class StrategyConfig:
         ):
             raise ConfigError(
                 f"stage2_retries: expected an int in [0, 5], got {self.stage2_retries!r}"
+            )
+        if not isinstance(self.stage1_search_extends_timeout, bool):
+            raise ConfigError(
+                "stage1_search_extends_timeout: expected a bool, "
+                f"got {self.stage1_search_extends_timeout!r}"
             )
         if not isinstance(self.tare_before_stage3, bool):
             raise ConfigError(
@@ -280,6 +301,12 @@ class ThreeStageStrategy(Controller):
             within = c.return_gap_m + 2.0 * self._inner_extent_m * math.sin(margin) + 1e-3
             s3 = replace(s3, contact_within_m=within)
         self._stage3 = InsertionController(s3, self._regressor, self._S)
+        self._completion = (
+            CompletionDetector(c.completion, self.info.T_world_h, c.dt_s)
+            if c.completion is not None
+            else None
+        )
+        self.inserted = False
         self._t_stage = 0.0 if obs is None else obs.t_s
         self._search_before_s = 0.0
         self._fresh_stages_1_2()
@@ -320,8 +347,16 @@ class ThreeStageStrategy(Controller):
 
     @property
     def finished(self) -> bool:
-        """The strategy has nothing more to do (after an abort's retract)."""
+        """The strategy has nothing more to do: it declared the insertion complete
+        (:attr:`inserted`) or retracted after an abort."""
         return self.stage is Stage.DONE
+
+    @property
+    def stage1_timeout_s(self) -> float:
+        """Stage 1's time limit: ``timeout_stage1_s`` plus the search's budget (by default)."""
+        c = self.config
+        extra = self._stage1.search_budget_s if c.stage1_search_extends_timeout else 0.0
+        return c.timeout_stage1_s + extra
 
     @property
     def search_time_s(self) -> float:
@@ -398,9 +433,9 @@ class ThreeStageStrategy(Controller):
             self._start(obs)
         t = obs.t_s
         if self.stage is Stage.STAGE1:
-            if t - self._t_stage > c.timeout_stage1_s:
+            if t - self._t_stage > self.stage1_timeout_s:
                 return self._abort(
-                    obs, f"stage 1: no constrained state within {c.timeout_stage1_s} s"
+                    obs, f"stage 1: no constrained state within {self.stage1_timeout_s:.1f} s"
                 )
             if self.substate == "retry_lift":
                 if self._moves is not None:
@@ -433,7 +468,16 @@ class ThreeStageStrategy(Controller):
                 self._R_pbar_phat = R_world_pbar.T @ self._T_world_hhat[:3, :3]
                 self._stage3.reset(self._in_phat(obs))
                 self._stage3_started = True
-            return self._from_phat(self._stage3.step(self._in_phat(obs)))
+            obs_phat = self._in_phat(obs)
+            if self._completion is not None and self._completion.update(
+                obs, float(obs_phat.wrench_pbar[2])
+            ):
+                self._event(t, "inserted", height_m=self._completion.height_m)
+                self.inserted = True
+                self.stage = Stage.DONE
+                self.substate = "inserted"
+                return PoseIncrement.zero()
+            return self._from_phat(self._stage3.step(obs_phat))
         if self.stage is Stage.RETRACT:
             cmd = self._next_move(obs)
             if self._moves is None:

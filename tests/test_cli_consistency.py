@@ -334,6 +334,8 @@ def _fake_episode(monkeypatch: pytest.MonkeyPatch) -> None:
         "theta_true_deg": 40.0,
         "theta_err_deg": float("nan"),
         "total_time_s": 9.0,
+        "declared_inserted": False,
+        "full_depth_t_s": float("nan"),
     }
     monkeypatch.setattr(demo_cli, "Sim", lambda *a, **k: object())
     monkeypatch.setattr(demo_cli, "make_strategy", lambda *a, **k: object())
@@ -354,3 +356,4 @@ def test_demo_prints_json_only_with_the_json_flag(
     assert result["success"] is False and result["outcome"] == "timeout"
     assert result["stage_times_s"] == {"stage1": 1.0, "stage2": None, "stage3": None}
     assert result["theta_est_deg"] is None and np.isclose(result["theta_true_deg"], 40.0)
+    assert result["declared_inserted"] is False and result["full_depth_t_s"] is None

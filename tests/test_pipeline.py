@@ -32,6 +32,10 @@ def test_demo_runs_a_full_three_stage_episode(
     assert names[:3] == ["stage1", "stage2", "stage3"]
     kinds = {e["kind"] for e in ep.meta["events"]}
     assert {"stage", "constrained_state", "tare", "tilt_estimate", "compensation"} <= kinds
+    # the episode ended on the strategy's own claim, which the truth confirmed
+    assert "inserted" in kinds and result["declared_inserted"] is True
+    assert result["outcome"] == "success" and "declared" in result["message"]
+    assert result["full_depth_t_s"] <= result["total_time_s"] < result["full_depth_t_s"] + 2.0
     assert ep.meta["seed"] == 0 and ep.meta["set"]["name"] == "Q1"
     assert ep.meta["deviation"]["grasp_tilt_rad"] == pytest.approx(
         math.radians(result["theta_true_deg"])

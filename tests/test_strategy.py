@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -139,3 +140,28 @@ def test_hole_yaw_is_read_off_the_flange_in_the_constrained_state(psi_deg: float
 def test_hole_axes_choice_is_checked() -> None:
     with pytest.raises(ConfigError, match="hole_axes"):
         StrategyConfig(hole_axes="cad")
+
+
+def test_stage1_limit_makes_room_for_the_search_the_belief_plans() -> None:
+    """A wider belief plans a longer search; stage 1's limit grows by the search's budget, so a
+    fixed limit does not cut a planned search short (seed 004's ±5 mm ±7°: ~70-90 s)."""
+    from multipih.scenario import CellBelief, seed004_spread
+
+    peg_set = load_set("Q3")
+    info = scene_info(peg_set, SceneConfig(drive="wrist"))
+    cfg = StrategyConfig(stage3=InsertionConfig(method="A"))
+    limits = {}
+    for scn in ("none", "pos5rot7"):
+        prior = CellBelief.for_set(peg_set, seed004_spread(scn)).stage1_prior(peg_set)
+        st = ThreeStageStrategy(cfg, peg_set, info, prior=prior)
+        budget = st._stage1.search_budget_s
+        assert budget > 0.0
+        assert st.stage1_timeout_s == pytest.approx(cfg.timeout_stage1_s + budget)
+        limits[scn] = st.stage1_timeout_s
+    assert limits["pos5rot7"] > limits["none"] + 30.0
+    fixed = ThreeStageStrategy(
+        replace(cfg, stage1_search_extends_timeout=False), peg_set, info, prior=prior
+    )
+    assert fixed.stage1_timeout_s == cfg.timeout_stage1_s
+    # without a search, the limit is the configured one
+    assert ThreeStageStrategy(cfg, peg_set, info).stage1_timeout_s == cfg.timeout_stage1_s

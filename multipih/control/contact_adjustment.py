@@ -435,6 +435,11 @@ class ContactAdjustmentController(Controller):
         self._up_pbar = self.T_world_h[:3, 2].copy()
 
     @property
+    def search_budget_s(self) -> float:
+        """The top-face search's time budget (0 without a search) [s]."""
+        return 0.0 if self._search is None else float(self._search.budget_s)
+
+    @property
     def push(self) -> np.ndarray:
         """The align phase's integral push now (f_x, f_y, m_x, m_z; 0 on f_z, m_y) [N, N·m]."""
         return self._push.copy()

@@ -1,11 +1,15 @@
 """Full three-stage episodes from random grasp tilts: the whole strategy's success and cycle time.
 
 ``multipih experiment pipeline --sets Q1 Q2 Q3 --trials N --out DIR`` runs N episodes per set
-(grasp tilt θ uniform over the range stage 2 supports, out-of-plane grasp errors, hole position
-errors), in parallel and resumable, and writes ``summary.json`` (keyed by set), ``pipeline.md``
-/ ``pipeline.csv`` (success rate, per-stage and total cycle time, estimation error, failure
-reasons by stage) and one episode file per trial under ``episodes/``. At the end it prints
-``pipeline.md``, the files written and, last, ``summary.json`` as one JSON line.
+drawn the honest way (:mod:`multipih.scenario`: the truth around the cell's belief), in parallel
+and resumable. An episode ends when the strategy declares the insertion complete from its own
+measurements (:mod:`multipih.control.completion`); the simulator's truth only scores that claim
+(a claim with a peg short of full depth is a ``false_completion`` failure) and records when every
+peg first reached full depth, reported beside the declared cycle time. It writes
+``summary.json`` (keyed by set), ``pipeline.md`` / ``pipeline.csv`` (success rate, per-stage
+and total cycle time, estimation error, failure reasons by stage) and one episode file per
+trial under ``episodes/``. At the end it prints ``pipeline.md``, the files written and, last,
+``summary.json`` as one JSON line.
 """
 
 from __future__ import annotations
@@ -37,6 +41,10 @@ from multipih.model import SceneConfig
 from multipih.scenario import CellBelief, TruthSpread, draw_scenario
 from multipih.sim import InitialDeviation, Observation, PoseIncrement, SensorConfig, Sim, SimConfig
 from multipih.strategy import Stage, StrategyConfig, ThreeStageStrategy
+
+#: the simulator of full episodes: the strategy declares the insertion complete itself (its
+#: measured completion rule); the truth only scores the claim (``Sim.declare_inserted``)
+PIPELINE_SIM = SimConfig(time_limit_s=240.0, stop_on_success=False)
 
 
 def draw_deviation(
@@ -108,7 +116,10 @@ def run_episode(
     t0 = time.perf_counter()
     while not sim.done:
         if strategy.finished:
-            sim.abort(strategy.failure or "strategy finished without inserting")
+            if strategy.inserted:
+                sim.declare_inserted("stage 3 declared the insertion complete")
+            else:
+                sim.abort(strategy.failure or "strategy finished without inserting")
             break
         cmd = strategy.step(obs)
         obs = sim.step(cmd)
@@ -141,6 +152,9 @@ def run_episode(
             else float("nan")
         ),
         "total_time_s": out.t_s,
+        # the strategy's own claim vs the truth: when every peg first reached full depth
+        "declared_inserted": strategy.inserted,
+        "full_depth_t_s": math.nan if sim.full_depth_t_s is None else sim.full_depth_t_s,
         "search_time_s": strategy.search_time_s,
         **{f"{k}_time_s": v for k, v in times.items()},
         "wall_s": wall,
@@ -167,6 +181,8 @@ def _stage_times(events: list[dict[str, Any]], t_end: float) -> dict[str, float]
 
 
 def _failed_stage(strategy: ThreeStageStrategy) -> str:
+    if strategy.inserted:
+        return "stage3"  # a false completion: declared, not true
     for e in reversed(strategy.events):
         if e["kind"] == "abort":
             return str(e["stage"])
@@ -189,7 +205,7 @@ def _sim(set_name: str, drive: str, chamfer_mm: float | None = None) -> Sim:
         _SIMS[key] = Sim(
             peg_set,
             SceneConfig(drive=drive),
-            SimConfig(time_limit_s=240.0),
+            PIPELINE_SIM,
             SensorConfig(),
         )
     return _SIMS[key]
@@ -386,6 +402,21 @@ def summarise(rows: list[dict[str, Any]], sets: list[str]) -> dict[str, Any]:
                 for r in rs
                 if r.get("failed_stage") == "stage1" and r.get("outcome") == "force_limit"
             ),
+            # the measured completion rule against the truth
+            "false_completion": sum(1 for r in rs if r.get("outcome") == "false_completion"),
+            "undeclared_full_depth": sum(
+                1
+                for r in rs
+                if not r.get("declared_inserted")
+                and math.isfinite(float(r.get("full_depth_t_s", math.nan)))
+            ),
+            "full_depth_time_mean_s": _mean([r.get("full_depth_t_s", math.nan) for r in ok]),
+            "declare_lag_mean_s": _mean(
+                [r["total_time_s"] - r.get("full_depth_t_s", math.nan) for r in ok]
+            ),
+            "declare_lag_max_s": _max(
+                [r["total_time_s"] - r.get("full_depth_t_s", math.nan) for r in ok]
+            ),
             "search_time_mean_s": float(np.mean([r.get("search_time_s", 0.0) for r in ok]))
             if ok
             else float("nan"),
@@ -404,6 +435,21 @@ def summarise(rows: list[dict[str, Any]], sets: list[str]) -> dict[str, Any]:
     return out
 
 
+def _finite(values: list[Any]) -> np.ndarray:
+    a = np.array([float(v) for v in values], dtype=float)
+    return a[np.isfinite(a)]
+
+
+def _mean(values: list[Any]) -> float:
+    a = _finite(values)
+    return float(a.mean()) if a.size else float("nan")
+
+
+def _max(values: list[Any]) -> float:
+    a = _finite(values)
+    return float(a.max()) if a.size else float("nan")
+
+
 def write_tables(out: Path, rows: list[dict[str, Any]], summary: dict[str, Any]) -> None:
     out.mkdir(parents=True, exist_ok=True)
     (out / "summary.json").write_text(
@@ -416,9 +462,10 @@ def write_tables(out: Path, rows: list[dict[str, Any]], summary: dict[str, Any])
         for r in rows:
             w.writerow({k: r.get(k, "") for k in keys})
     lines = [
-        "| set | SR | cycle time mean ± std (min) [s] | stage 1 | of which search | stage 2 "
-        "| stage 3 | θ MAE (max) [°] | false reached | failures |",
-        "|---|---|---|---|---|---|---|---|---|---|",
+        "| set | SR | cycle time mean ± std (min) [s] | truth at full depth [s] | stage 1 "
+        "| of which search | stage 2 | stage 3 | θ MAE (max) [°] | false reached "
+        "| false completion | failures |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for s, e in summary.items():
         if s.startswith("_"):
@@ -426,9 +473,11 @@ def write_tables(out: Path, rows: list[dict[str, Any]], summary: dict[str, Any])
         lines.append(
             f"| {s} | {e['successes']}/{e['trials']} | {e['cycle_time_mean_s']:.2f} ± "
             f"{e['cycle_time_std_s']:.2f} ({e['cycle_time_min_s']:.2f}) | "
+            f"{e.get('full_depth_time_mean_s', float('nan')):.2f} | "
             f"{e['stage1_time_mean_s']:.2f} | {e.get('search_time_mean_s', float('nan')):.2f} | "
             f"{e['stage2_time_mean_s']:.2f} | {e['stage3_time_mean_s']:.2f} | "
             f"{e['theta_mae_deg']:.2f} ({e['theta_max_deg']:.2f}) | {e.get('false_reached', 0)} | "
+            f"{e.get('false_completion', 0)} | "
             f"{'; '.join(f'{k} ×{v}' for k, v in e['failures'].items()) or '—'} |"
         )
     (out / "pipeline.md").write_text("\n".join(lines) + "\n", encoding="utf-8")

@@ -112,6 +112,7 @@ class Sim:
         self.sensor = SensorModel(self.setup.sensor, dt)
         self._T_pbar_flange = inv_T(self.info.T_flange_pbar)
         self._outcome = Outcome(OutcomeKind.ABORTED, 0.0, "not reset")
+        self._full_depth_t_s: float | None = None
         self._deviation = InitialDeviation()
 
     # -- setup -----------------------------------------------------------------------------
@@ -211,6 +212,31 @@ class Sim:
         return float(self.data.time)
 
     @property
+    def full_depth_t_s(self) -> float | None:
+        """The first time every peg was at full depth (truth, for scoring), ``None`` if never."""
+        return self._full_depth_t_s
+
+    def declare_inserted(self, message: str = "declared inserted") -> None:
+        """End the episode on the controller's claim that the insertion is complete, scored
+        against the truth now: SUCCESS if every peg is at full depth (within
+        ``success_tolerance_m``), else FALSE_COMPLETION naming the shallowest peg."""
+        if self._outcome.done:
+            return
+        depth, _ = self._peg_state()
+        l = self.peg_set.peg_length_m
+        k = int(np.argmin(depth))
+        if float(depth[k]) >= l - self.setup.sim.success_tolerance_m:
+            self._outcome = Outcome(
+                OutcomeKind.SUCCESS, self.time_s, f"{message}; all pegs at full depth"
+            )
+        else:
+            self._outcome = Outcome(
+                OutcomeKind.FALSE_COMPLETION,
+                self.time_s,
+                f"{message}, but peg {k} is at {depth[k] * 1e3:.2f} mm of {l * 1e3:.2f} mm",
+            )
+
+    @property
     def T_world_pbar_cmd(self) -> np.ndarray:
         """The commanded nominal peg-frame pose (the robot's own set point)."""
         return self._T_cmd.copy()
@@ -268,6 +294,7 @@ class Sim:
         self._q_cmd = q.copy()
         self.sensor.reset(self._rng, initial=self._true_wrench_ft())
         self._outcome = Outcome(OutcomeKind.RUNNING, 0.0)
+        self._full_depth_t_s = None
         self._steps = 0
         self._prev_ends = None
         self._cull_countdown = 0
@@ -525,12 +552,12 @@ class Sim:
                     "ring boxes), so the plate is not solid there",
                 )
                 return
-        if (
-            cfg.stop_on_success
-            and float(depth.min()) >= self.peg_set.peg_length_m - cfg.success_tolerance_m
-        ):
-            self._outcome = Outcome(OutcomeKind.SUCCESS, t, "all pegs at full depth")
-            return
+        if float(depth.min()) >= self.peg_set.peg_length_m - cfg.success_tolerance_m:
+            if self._full_depth_t_s is None:
+                self._full_depth_t_s = t
+            if cfg.stop_on_success:
+                self._outcome = Outcome(OutcomeKind.SUCCESS, t, "all pegs at full depth")
+                return
         if t >= cfg.time_limit_s - 1e-9:
             self._outcome = Outcome(OutcomeKind.TIMEOUT, t, f"time limit {cfg.time_limit_s} s")
 

@@ -153,6 +153,8 @@ class OutcomeKind(enum.Enum):
     JOINT_LIMIT = "joint_limit"
     SENSOR_FAULT = "sensor_fault"
     ABORTED = "aborted"
+    #: the controller declared the insertion complete but a peg was not at full depth
+    FALSE_COMPLETION = "false_completion"
 
 
 @dataclass(frozen=True)
@@ -231,7 +233,9 @@ class SimConfig:
             the plane by more than the step's travel cannot touch it). Results are the same as
             without culling (tested); it only saves narrow-phase work.
         stop_on_success: end the episode when every peg is in (off for benchmarks of the
-            seated state).
+            seated state, and for a controller that declares the insertion complete itself:
+            :meth:`Sim.declare_inserted` scores its claim; the first time every peg was in is
+            :attr:`Sim.full_depth_t_s` either way).
     """
 
     control_period_s: float = 0.002
