@@ -383,3 +383,18 @@ def test_config_overrides_names_the_argument_and_the_refused_value() -> None:
     ):
         config_overrides("--controller", json.dumps({"press_down_n": -3}), ContactAdjustmentConfig)
     assert config_overrides("--controller", "{}", ContactAdjustmentConfig) == {}
+
+
+def test_damaged_demonstrations_file_is_a_data_format_error(tmp_path: Path) -> None:
+    """A demonstrations file whose compressed data is damaged: a typed error naming the file,
+    not zlib.error (found by the issue's adversarial pass)."""
+    import shutil
+
+    from multipih.experiment.demonstrations import load_demos
+
+    src = Path(__file__).resolve().parent.parent / "demos" / "Q1.npz"
+    path = tmp_path / "Q1.npz"
+    shutil.copy(src, path)
+    _damage(path, "wrench_pbar.npy")
+    with pytest.raises(DataFormatError, match=r"Q1\.npz: damaged, truncated or not an \.npz"):
+        load_demos(path)

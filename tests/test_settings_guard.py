@@ -8,7 +8,7 @@ import pytest
 
 from multipih.cli import main
 from multipih.exceptions import ConfigError
-from multipih.experiment.runner import SETTINGS, check_settings, run_trials
+from multipih.experiment.runner import SETTINGS, check_settings, code_fingerprint, run_trials
 
 
 def _trial(spec: dict) -> dict:
@@ -23,12 +23,26 @@ def test_a_resume_with_other_settings_is_refused_naming_them(tmp_path) -> None:
     out = tmp_path / "run"
     run_trials(_trial, _specs(), out, processes=1, settings={"seed": 0, "budget_s": 45.0})
     stored = json.loads((out / SETTINGS).read_text())
-    assert stored["settings"] == {"budget_s": 45.0, "seed": 0} and len(stored["hash"]) == 16
+    assert stored["settings"] == {"budget_s": 45.0, "seed": 0, "code": code_fingerprint()}
+    assert len(stored["hash"]) == 16 and stored["revision"]
     # the same settings resume (and more trials extend the run)
     res = run_trials(_trial, _specs(5), out, processes=1, settings={"seed": 0, "budget_s": 45.0})
     assert [r["value"] for r in res] == [0, 2, 4, 6, 8]
     with pytest.raises(ConfigError, match=r"seed: stored 0, now 7.*--force-new"):
         run_trials(_trial, _specs(), out, processes=1, settings={"seed": 7, "budget_s": 45.0})
+
+
+def test_a_folder_started_with_other_code_is_not_resumed(tmp_path) -> None:
+    """The package's code is a setting: a resume after it changed would mix two versions."""
+    out = tmp_path / "run"
+    run_trials(_trial, _specs(), out, processes=1, settings={"seed": 0})
+    f = out / SETTINGS
+    stored = json.loads(f.read_text())
+    assert len(code_fingerprint()) == 16 and code_fingerprint() == code_fingerprint()
+    stored["settings"]["code"] = "0123456789abcdef"  # as if started with another version
+    f.write_text(json.dumps(stored))
+    with pytest.raises(ConfigError, match=r"code: stored '0123456789abcdef'.*package changed"):
+        run_trials(_trial, _specs(), out, processes=1, settings={"seed": 0})
 
 
 def test_force_new_starts_over_and_keeps_the_old_files(tmp_path) -> None:
@@ -71,3 +85,16 @@ def test_the_stage1_cli_refuses_a_resume_with_other_settings(tmp_path, capsys) -
     err = capsys.readouterr().err
     assert "seed: stored 0, now 7" in err and "Traceback" not in err
     assert main([*base, "--budget", "0.3", "--seed", "7", "--force-new"]) == 0
+
+
+def test_paths_inside_the_checkout_are_settings_relative_to_it(tmp_path) -> None:
+    """table3's --demos default is <checkout>/demos: two clones must store the same setting."""
+    import argparse
+    from pathlib import Path
+
+    from multipih.experiment.runner import settings_from_args
+
+    root = Path(__file__).resolve().parents[1]
+    ns = argparse.Namespace(demos=root / "demos", other=tmp_path, out="x", seed=3)
+    s = settings_from_args(ns)
+    assert s == {"demos": "demos", "other": str(tmp_path.resolve()), "seed": 3}

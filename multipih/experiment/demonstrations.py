@@ -72,6 +72,7 @@ from __future__ import annotations
 import math
 import os
 import zipfile
+import zlib
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -384,8 +385,16 @@ def load_demos(path: str | os.PathLike[str]) -> DemoSet:
         raise
     except FileNotFoundError:
         raise DataFormatError(f"{p}: no such file") from None
-    except (zipfile.BadZipFile, EOFError, OSError, ValueError, KeyError, TypeError) as exc:
-        raise DataFormatError(f"{p}: truncated or not an .npz file ({exc})") from None
+    except (
+        zipfile.BadZipFile,
+        zlib.error,
+        EOFError,
+        OSError,
+        ValueError,
+        KeyError,
+        TypeError,
+    ) as exc:
+        raise DataFormatError(f"{p}: damaged, truncated or not an .npz file ({exc})") from None
     if version == 1:  # every demonstration by the teacher; the executed ω_y is ξ's
         m1 = np.asarray(d["pattern"]).shape
         xi1 = np.asarray(d["xi"])

@@ -45,6 +45,23 @@ def settings_hash(settings: dict[str, Any]) -> str:
     return hashlib.sha256(text.encode("utf-8")).hexdigest()[:16]
 
 
+def code_fingerprint() -> str:
+    """A short hash of the installed package's code and data (every file under ``multipih/``
+    but caches): two runs with the same fingerprint ran the same code. Stored with every run's
+    settings, so that a folder started with other code is not resumed into a mix of two
+    versions."""
+    import hashlib
+
+    root = Path(__file__).resolve().parent.parent
+    h = hashlib.sha256()
+    for f in sorted(root.rglob("*")):
+        if not f.is_file() or "__pycache__" in f.parts or f.suffix == ".pyc":
+            continue
+        h.update(f.relative_to(root).as_posix().encode("utf-8") + b"\0")
+        h.update(f.read_bytes() + b"\0")
+    return h.hexdigest()[:16]
+
+
 def add_force_new_argument(parser: Any) -> None:
     """The ``--force-new`` flag every experiment has (see :func:`check_settings`)."""
     parser.add_argument(
@@ -65,8 +82,19 @@ def settings_from_args(args: Any, exclude: tuple[str, ...] = ()) -> dict[str, An
     for k, v in sorted(vars(args).items()):
         if k in _NOT_SETTINGS or k in exclude or callable(v):
             continue
-        out[k] = str(v) if isinstance(v, Path) else v
+        out[k] = _path_setting(v) if isinstance(v, Path) else v
     return out
+
+
+def _path_setting(p: Path) -> str:
+    """A path as a setting: relative to the checkout when inside it (a default such as
+    ``<checkout>/demos`` must not make a clone elsewhere a different setting), else absolute."""
+    root = Path(__file__).resolve().parents[2]
+    full = p.resolve()
+    try:
+        return full.relative_to(root).as_posix()
+    except ValueError:
+        return str(full)
 
 
 def check_settings(
@@ -86,6 +114,9 @@ def check_settings(
     except OSError as exc:
         raise ConfigError(f"out: cannot create the folder {str(out)!r}: {exc}") from None
     now = _normal(settings)
+    if "code" not in now:
+        # the code is a setting like any other: a resume with changed code would mix versions
+        now["code"] = code_fingerprint()
     f, res = out / SETTINGS, out / RESULTS
     if force_new:
         stamp = time.strftime("%Y%m%dT%H%M%S")
@@ -104,9 +135,16 @@ def check_settings(
                 for k in keys
                 if old.get(k) != now.get(k)
             ]
+            why = ""
+            if old.get("code") != now.get("code"):
+                why = (
+                    " — 'code' is the fingerprint of the multipih package (runner."
+                    "code_fingerprint): the package changed since this folder was started, and "
+                    "its finished trials came from the old code"
+                )
             raise ConfigError(
-                f"{out}: made with other settings ({'; '.join(diff)}); resume with the same "
-                "settings, choose a fresh --out, or pass --force-new to start over"
+                f"{out}: made with other settings ({'; '.join(diff)}){why}; resume with the "
+                "same settings and code, choose a fresh --out, or pass --force-new to start over"
             )
         return
     if res.is_file() and res.stat().st_size > 0:
@@ -114,10 +152,10 @@ def check_settings(
             f"{out}: has results but no {SETTINGS} (made by an older version): their settings "
             "are unknown; choose a fresh --out or pass --force-new to start over"
         )
-    f.write_text(
-        json.dumps({"settings": now, "hash": settings_hash(now)}, indent=1, sort_keys=True) + "\n",
-        encoding="utf-8",
-    )
+    from multipih.experiment.episode import git_revision
+
+    record = {"settings": now, "hash": settings_hash(now), "revision": git_revision()}
+    f.write_text(json.dumps(record, indent=1, sort_keys=True) + "\n", encoding="utf-8")
 
 
 def load_results(out_dir: str | Path) -> dict[str, dict[str, Any]]:
