@@ -99,3 +99,34 @@ def test_the_simulator_scores_a_claim_made_short_of_full_depth_as_false() -> Non
     out = sim.outcome
     assert out.kind.value == "false_completion" and not out.success
     assert "test claim" in out.message and "peg" in out.message
+
+
+def test_a_plate_still_rotating_flat_on_an_edge_is_not_complete() -> None:
+    """Within the depth tolerance, pressed, not descending, but turning at 1°/s (a residual
+    tilt levelling out on one edge): not done until it has stopped turning."""
+    import math
+
+    from multipih.geometry.transforms import roty
+
+    det = CompletionDetector(CompletionConfig(), T_WORLD_H, DT)
+    n = 400
+    done_at = None
+    for k in range(n):
+        tilt = max(0.0, math.radians(0.4) - math.radians(1.0) * DT * k)  # flat after 0.4 s
+        obs = _obs(k * DT, 5e-5)
+        T = obs.T_world_pbar.copy()
+        T[:3, :3] = T[:3, :3] @ roty(tilt)
+        if det.update(
+            Observation(
+                t_s=obs.t_s,
+                wrench_pbar=obs.wrench_pbar,
+                T_world_flange=obs.T_world_flange,
+                T_world_pbar=T,
+                q=obs.q,
+                qd=obs.qd,
+            ),
+            5.0,
+        ):
+            done_at = k * DT
+            break
+    assert done_at is not None and done_at >= 0.4 + 0.2 - 0.1, done_at

@@ -12,8 +12,12 @@ least ``l`` deep), so the insertion is complete when, for ``window_s`` without a
    window, is at least ``min_force_n`` — the plate is pressed against something, not hanging in
    free space (the average: a force loop pressing a stiff plate on a plate chatters, the
    reading swings between 0 and 3× the wanted force from one 0.1 s to the next);
-3. **still**: O_p̄ moved along Z_h by less than ``still_m`` over the window — the stroke has
-   stopped at the bottom (a plate still sliding in is not done).
+3. **still**: O_p̄ moved along Z_h by less than ``still_m`` and the flange turned by less than
+   ``still_rad`` over the window — the stroke has stopped at the bottom (a plate still sliding
+   in is not done) and the plate lies flat (a plate that lands with a residual tilt touches the
+   top face with one edge first, O_p̄ already within the tolerance, and rotates flat at ~1°/s
+   under the impedance: on Q2, 0.45° of tilt left the far pegs 0.3 mm short while O_p̄ was
+   0.1 mm above the face).
 
 The depth tolerance is the cell's full-depth tolerance plus the tolerance of the hole plate's
 height in the belief (0 in the packaged scenarios: they draw no height error); the default,
@@ -24,6 +28,7 @@ with a peg short of full depth is a failure, ``false_completion``.
 
 from __future__ import annotations
 
+import math
 from collections import deque
 from dataclasses import dataclass
 
@@ -44,15 +49,18 @@ class CompletionConfig:
             5 N).
         window_s: all three conditions held this long without a break [s].
         still_m: O_p̄ moved along the hole axis by less than this over the window [m].
+        still_rad: the flange turned by less than this over the window [rad] (flat on the
+            face, the force loop's chatter turns it back and forth by ~0.01°).
     """
 
     depth_tol_m: float = 2e-4
     min_force_n: float = 3.0
     window_s: float = 0.2
     still_m: float = 5e-5
+    still_rad: float = 1e-3
 
     def __post_init__(self) -> None:
-        for name in ("depth_tol_m", "min_force_n", "window_s", "still_m"):
+        for name in ("depth_tol_m", "min_force_n", "window_s", "still_m", "still_rad"):
             check_positive(name, getattr(self, name))
 
 
@@ -74,6 +82,7 @@ class CompletionDetector:
     def reset(self) -> None:
         self._heights: deque[float] = deque(maxlen=self._n + 1)
         self._forces: deque[float] = deque(maxlen=self._n + 1)
+        self._rotations: deque[np.ndarray] = deque(maxlen=self._n + 1)
         self.complete = False
         self.height_m = float("nan")
 
@@ -89,12 +98,19 @@ class CompletionDetector:
         if h > c.depth_tol_m:
             self._heights.clear()
             self._forces.clear()
+            self._rotations.clear()
             return False
         self._heights.append(h)
         self._forces.append(float(f_axial_n))
+        self._rotations.append(obs.T_world_pbar[:3, :3].copy())
         if len(self._heights) <= self._n:
             return False
         still = max(self._heights) - min(self._heights) < c.still_m
+        if still:
+            # the largest turn from the window's first orientation: cos from the trace
+            R0 = self._rotations[0]
+            cos_min = min(0.5 * (float(np.sum(R0 * R)) - 1.0) for R in self._rotations)
+            still = cos_min > math.cos(c.still_rad)
         pressing = sum(self._forces) / len(self._forces) >= c.min_force_n
         self.complete = still and pressing
         return self.complete

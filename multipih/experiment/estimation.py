@@ -66,7 +66,13 @@ from multipih.experiment.options import (
     set_folders,
     sets_of,
 )
-from multipih.experiment.runner import add_force_new_argument, run_trials, settings_from_args
+from multipih.experiment.runner import (
+    add_force_new_argument,
+    add_scheduler_argument,
+    check_scheduler,
+    run_trials,
+    settings_from_args,
+)
 from multipih.geometry import PegHoleSet, load_set
 from multipih.geometry.transforms import inv_T, rot_y_angle_rad
 from multipih.model import SceneConfig
@@ -640,6 +646,7 @@ HEADLINE = (
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     add_force_new_argument(parser)
+    add_scheduler_argument(parser)
     add_sets_argument(
         parser, default=None, alias=True, what="several write one folder each, <out>/<set>/"
     )
@@ -770,6 +777,7 @@ def _run_set(args: argparse.Namespace) -> dict[str, Any]:
         specs,
         out,
         processes=args.processes,
+        scheduler=check_scheduler("--scheduler", getattr(args, "scheduler", None)),
         # the progress counts both kinds of trial: say so
         label=f"estimation {nominal.name} ({args.calibration} calibration + {args.trials} trials)",
         settings={"experiment": "estimation", **settings_from_args(args)},

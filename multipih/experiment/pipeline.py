@@ -28,7 +28,12 @@ import numpy as np
 
 from multipih.experiment.episode import Episode, EpisodeRecorder, git_revision
 from multipih.experiment.options import add_sets_argument, check_sets, existing, print_report
-from multipih.experiment.runner import add_force_new_argument, run_trials
+from multipih.experiment.runner import (
+    add_force_new_argument,
+    add_scheduler_argument,
+    check_scheduler,
+    run_trials,
+)
 from multipih.experiment.skills import load_skill, skill_available
 from multipih.experiment.stage1 import (
     Stage1Criteria,
@@ -292,6 +297,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     )
     add_spread_arguments(p)
     add_force_new_argument(p)
+    add_scheduler_argument(p)
 
 
 def run(args: argparse.Namespace) -> int:
@@ -340,6 +346,7 @@ def run(args: argparse.Namespace) -> int:
         specs,
         out,
         processes=args.processes,
+        scheduler=check_scheduler("--scheduler", getattr(args, "scheduler", None)),
         label=f"pipeline ({len(args.sets)} set{'s' if len(args.sets) > 1 else ''} × "
         f"{args.trials} episodes)",
         settings=settings,

@@ -8,6 +8,16 @@ spec dict and returning a JSON-serialisable dict; an exception inside a trial is
 trial's failure (``"error"`` key), never lost and never raised through the runner.
 
 Progress goes to stderr on a terminal and is quiet otherwise (no carriage-return spam in logs).
+
+**Where the trials run.** By default in a local process pool (``processes``). With
+``scheduler`` they run on a Dask ``distributed`` cluster instead — ``"local"`` starts a
+``LocalCluster`` on loopback (127.0.0.1) with ``processes`` single-threaded worker processes; a
+``"tcp://host:8786"`` address uses a running scheduler (docs/cluster.md has the two-machine
+recipe). The results file, the trial ids and the seeds are the same either way, so the results
+are too (tested), and an interrupted cluster run resumes like a pool run. A worker that dies
+under a trial is recorded as that trial's error (``"error"``, ``"error_kind": "worker"``),
+never lost. Every worker — pool or cluster — limits BLAS/OpenMP to one thread (threadpoolctl):
+on a loaded 2-core machine BLAS threads made one GMM fit 10× slower.
 """
 
 from __future__ import annotations
@@ -72,7 +82,16 @@ def add_force_new_argument(parser: Any) -> None:
 
 
 #: argparse fields that never change a trial's result: where it goes, how fast, how many
-_NOT_SETTINGS = ("out", "processes", "trials", "force_new", "func", "command", "experiment")
+_NOT_SETTINGS = (
+    "out",
+    "processes",
+    "scheduler",
+    "trials",
+    "force_new",
+    "func",
+    "command",
+    "experiment",
+)
 
 
 def settings_from_args(args: Any, exclude: tuple[str, ...] = ()) -> dict[str, Any]:
@@ -199,6 +218,17 @@ def _repair(path: Path) -> None:
         path.write_bytes(data[: cut + 1] if cut >= 0 else b"")
 
 
+def one_thread_per_worker() -> None:
+    """Limit BLAS/OpenMP thread pools to one thread in this process (numpy may be loaded)."""
+    for var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
+        os.environ.setdefault(var, "1")
+    try:
+        from threadpoolctl import threadpool_limits
+    except ImportError:  # pragma: no cover - scikit-learn depends on it
+        return
+    threadpool_limits(1)
+
+
 def _call(fn: TrialFn, spec: dict[str, Any]) -> dict[str, Any]:
     t0 = time.perf_counter()
     try:
@@ -249,6 +279,7 @@ def run_trials(
     label: str = "trials",
     settings: dict[str, Any] | None = None,
     force_new: bool = False,
+    scheduler: str | None = None,
 ) -> list[dict[str, Any]]:
     """Run every trial not yet in ``out_dir/results.jsonl``; return all results in spec order.
 
@@ -261,6 +292,9 @@ def run_trials(
         settings: what the trials' results depend on besides their ids (the protocol's settings);
             stored in ``settings.json`` and compared on resume (:func:`check_settings`).
         force_new: start over in a folder made with other settings (the old files kept aside).
+        scheduler: run on a Dask cluster: ``"local"`` (a loopback ``LocalCluster`` with
+            ``processes`` workers) or a scheduler address ``"tcp://host:port"``; ``None``: the
+            local process pool.
     """
     specs = list(specs)
     ids = [str(s.get("id", "")) for s in specs]
@@ -295,12 +329,17 @@ def run_trials(
             done[str(rec["id"])] = rec
             prog.step()
 
-        if n_proc <= 1 or len(todo) <= 1:
+        if scheduler is not None:
+            if todo:
+                _run_dask(fn, todo, scheduler, n_proc, write)
+        elif n_proc <= 1 or len(todo) <= 1:
             for s in todo:
                 write(_call(fn, s))
         else:
             ctx = mp.get_context("fork" if sys.platform.startswith("linux") else "spawn")
-            with cf.ProcessPoolExecutor(max_workers=n_proc, mp_context=ctx) as pool:
+            with cf.ProcessPoolExecutor(
+                max_workers=n_proc, mp_context=ctx, initializer=one_thread_per_worker
+            ) as pool:
                 futs = [pool.submit(_call, fn, s) for s in todo]
                 try:
                     for fut in cf.as_completed(futs):
@@ -311,6 +350,90 @@ def run_trials(
                     raise
     prog.close()
     return [done[i] for i in ids]
+
+
+def check_scheduler(name: str, value: str | None) -> str | None:
+    """A ``--scheduler`` value: None, ``"local"`` or ``tcp://host:port`` (else ConfigError)."""
+    if value is None or value == "local":
+        return value
+    if not isinstance(value, str) or not value.startswith(("tcp://", "tls://")):
+        raise ConfigError(
+            f"{name}: expected 'local' or a scheduler address like tcp://host:8786, got {value!r}"
+        )
+    return value
+
+
+def add_scheduler_argument(parser: Any) -> None:
+    """The ``--scheduler`` flag of the parallel experiments."""
+    parser.add_argument(
+        "--scheduler",
+        default=None,
+        help="run the trials on a Dask cluster: 'local' (a LocalCluster on 127.0.0.1 with "
+        "--processes workers) or a scheduler address tcp://host:8786 (default: the local "
+        "process pool; needs the [cluster] extra)",
+    )
+
+
+def _run_dask(
+    fn: TrialFn,
+    todo: list[dict[str, Any]],
+    scheduler: str,
+    n_proc: int,
+    write: Callable[[dict[str, Any]], None],
+) -> None:
+    """Run the trials on a Dask cluster, writing each result as it arrives."""
+    check_scheduler("scheduler", scheduler)
+    try:
+        from distributed import Client, LocalCluster, as_completed
+    except ImportError:
+        raise ConfigError(
+            "scheduler: Dask's distributed is not installed (pip install 'multipih[cluster]')"
+        ) from None
+    import logging
+
+    logging.getLogger("distributed").setLevel(logging.WARNING)  # no INFO chatter in the CLI
+    cluster = None
+    if scheduler == "local":
+        cluster = LocalCluster(
+            n_workers=n_proc,
+            threads_per_worker=1,
+            processes=True,
+            host="127.0.0.1",
+            dashboard_address=None,
+            silence_logs=logging.WARNING,
+        )
+        client = Client(cluster)
+    else:
+        try:
+            client = Client(scheduler, timeout=10)
+        except (OSError, TimeoutError) as exc:
+            raise ConfigError(f"scheduler: cannot reach {scheduler!r}: {exc}") from None
+    try:
+        client.run(one_thread_per_worker)
+        futs = {
+            client.submit(_call, fn, s, key=f"trial-{s['id']}-{os.getpid()}", pure=False): s
+            for s in todo
+        }
+        try:
+            for fut in as_completed(list(futs)):
+                spec = futs[fut]
+                try:
+                    rec = fut.result()
+                except Exception as exc:  # a worker died under the trial (KilledWorker, …)
+                    rec = {
+                        "id": spec["id"],
+                        "error": f"worker lost: {type(exc).__name__}: {exc}",
+                        "error_kind": "worker",
+                    }
+                write(rec)
+        except KeyboardInterrupt:
+            for f in futs:
+                f.cancel()
+            raise
+    finally:
+        client.close()
+        if cluster is not None:
+            cluster.close()
 
 
 def _json_default(o: Any) -> Any:

@@ -51,7 +51,12 @@ from multipih.experiment.options import (
     set_folders,
     sets_of,
 )
-from multipih.experiment.runner import add_force_new_argument, run_trials
+from multipih.experiment.runner import (
+    add_force_new_argument,
+    add_scheduler_argument,
+    check_scheduler,
+    run_trials,
+)
 from multipih.geometry import PegHoleSet, equivalent_plane, load_set
 from multipih.geometry.derived import peg_plate_height_m
 from multipih.geometry.transforms import inv_T
@@ -702,6 +707,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     )
     add_spread_arguments(parser)
     add_force_new_argument(parser)
+    add_scheduler_argument(parser)
 
 
 def run(args: argparse.Namespace) -> int:
@@ -767,6 +773,7 @@ def _run_set(args: argparse.Namespace) -> dict[str, Any]:
         specs,
         out,
         processes=args.processes,
+        scheduler=check_scheduler("--scheduler", getattr(args, "scheduler", None)),
         label=f"stage1 {args.set}",
         settings=settings,
         force_new=args.force_new,

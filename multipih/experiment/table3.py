@@ -47,7 +47,13 @@ from multipih.experiment.demonstrations import (
     used_demos,
 )
 from multipih.experiment.options import add_sets_argument, check_sets, existing, print_report
-from multipih.experiment.runner import add_force_new_argument, run_trials, settings_from_args
+from multipih.experiment.runner import (
+    add_force_new_argument,
+    add_scheduler_argument,
+    check_scheduler,
+    run_trials,
+    settings_from_args,
+)
 from multipih.geometry import PegHoleSet, load_set
 from multipih.learning import (
     GMR,
@@ -112,6 +118,7 @@ SET_OUTPUTS = ("gmm_{}.md", "gmm_{}.npz", "fig_{}.png", "bic_{}.png")
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     add_force_new_argument(parser)
+    add_scheduler_argument(parser)
     add_sets_argument(parser, default=["Q1", "Q2", "Q3"], what="all in the one --out")
     parser.add_argument(
         "--methods",
@@ -624,6 +631,7 @@ def run(args: argparse.Namespace) -> int:
         specs,
         out,
         processes=args.processes,
+        scheduler=check_scheduler("--scheduler", getattr(args, "scheduler", None)),
         label=f"table3 ({len(args.sets)} sets × {len(args.methods)} methods × "
         f"{args.trials} trials)",
         settings={"experiment": "table3", **settings_from_args(args)},
