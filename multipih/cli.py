@@ -125,8 +125,13 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
+    from multipih.experiment.runner import one_thread_per_worker
+
     parser = build_parser()
     args = parser.parse_args(argv)
+    # one BLAS/OpenMP thread: the CLI's processes share the cores (a GMM fit under load with a
+    # thread per core was 10× slower); the pool and cluster workers do the same
+    one_thread_per_worker()
     try:
         return int(args.func(args))
     except MultipihError as exc:
