@@ -88,7 +88,9 @@ def write_table(root: Path, sets: list[str]) -> str:
             "stage1_time_mean_s",
             "search_time_mean_s",
             "false_reached",
+            "false_completion",
             "stage1_force_limit",
+            "declare_lag_mean_s",
             "theta_mae_deg",
             "trial_wall_s_sum",
         ]
@@ -136,10 +138,23 @@ def write_table(root: Path, sets: list[str]) -> str:
     lines.append(
         paper(f"{m:.2f} ± {sd:.2f}" for m, sd in (SAC_SV_TIME[k] for k in SEED004_SCENARIOS))
     )
-    lines += ["", '**Safety**: false "reached" / stage-1 force-limit stops', "", head, sep]
+    lines += [
+        "",
+        '**Safety**: false "reached" / false "inserted" / stage-1 force-limit stops',
+        "",
+        head,
+        sep,
+    ]
     for s in sets:
         lines.append(
-            row(f"multipih, {s}", s, lambda r: f"{r['false_reached']} / {r['stage1_force_limit']}")
+            row(
+                f"multipih, {s}",
+                s,
+                lambda r: (
+                    f"{r['false_reached']} / {r.get('false_completion', '—')} / "
+                    f"{r['stage1_force_limit']}"
+                ),
+            )
         )
     fails = []
     for r in rows:

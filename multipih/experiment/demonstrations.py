@@ -138,17 +138,47 @@ def pivot_pbar_m(peg_set: PegHoleSet, kind: str = "tips_centroid") -> tuple[floa
 
 
 def insertion_config(
-    peg_set: PegHoleSet, method: str = "E", seed: int = 0, pivot: str = "tips_centroid"
+    peg_set: PegHoleSet,
+    method: str = "E",
+    seed: int = 0,
+    pivot: str = "tips_centroid",
+    contact_within_m: float = 0.003,
 ) -> InsertionConfig:
-    """The stage-3 controller settings used by the demonstrations and by Table III."""
+    """The stage-3 controller settings used by the demonstrations and by Table III.
+
+    ``contact_within_m``: 3 mm for a start 0.5 mm above the plate at the true tilt (the
+    demonstrations); Table III's start clears the worst tilt and passes
+    :func:`contact_window_m`."""
     return InsertionConfig(
         method=method,
         seed=seed,
         pivot_pbar_m=pivot_pbar_m(peg_set, pivot),
         slide_until_m=max(peg_set.peg_length_m - 0.004, 0.004),
         finish_after_m=max(peg_set.peg_length_m - 0.002, 0.002),
-        contact_within_m=0.003,  # the start is 0.5 mm above the plate (stage3_start)
+        contact_within_m=contact_within_m,
     )
+
+
+def _lowest_tip_m(peg_set: PegHoleSet, tilt_rad: float) -> float:
+    """The lowest point of the tilted plate's tips, relative to O_p̄ along the hole axis [m]."""
+    lay = equivalent_plane(peg_set).layout_p_m(peg_set)
+    ca, sa = math.cos(tilt_rad), math.sin(tilt_rad)
+    R_a = np.array([[ca, 0.0, sa], [0.0, 1.0, 0.0], [-sa, 0.0, ca]])
+    tips = (lay + np.array([0.0, 0.0, -peg_set.peg_length_m])) @ R_a.T
+    return float(tips[:, 2].min()) - peg_set.peg_radius_m * abs(sa)
+
+
+def _tilt_grid(clear_tilt_rad: float) -> np.ndarray:
+    a = abs(float(clear_tilt_rad))
+    return np.linspace(-a, a, 41)
+
+
+def contact_window_m(peg_set: PegHoleSet, clear_tilt_rad: float, gap_m: float = 5e-4) -> float:
+    """How far below a start made with ``stage3_start(..., clear_tilt_rad=a)`` the first contact
+    can come for a residual tilt within ±a: the gap, plus the spread of the lowest tip over
+    those tilts, plus 1 mm (as the strategy's own window)."""
+    low = [_lowest_tip_m(peg_set, float(v)) for v in _tilt_grid(clear_tilt_rad)]
+    return gap_m + (max(low) - min(low)) + 1e-3
 
 
 def stage3_start(
@@ -157,16 +187,21 @@ def stage3_start(
     offset_x_m: float,
     gap_m: float = 5e-4,
     pivot: str = "tips_centroid",
+    clear_tilt_rad: float | None = None,
 ) -> InitialDeviation:
     """The state after stage 2 (see the module docstring): the pivot point of the tilted plate
-    sits over its aligned position, off by ``offset_x_m`` along X_p."""
-    ep = equivalent_plane(peg_set)
-    lay = ep.layout_p_m(peg_set)
-    length, r = peg_set.peg_length_m, peg_set.peg_radius_m
+    sits over its aligned position, off by ``offset_x_m`` along X_p.
+
+    The height: the lowest tip ``gap_m`` over the top face at the true tilt (``clear_tilt_rad``
+    None: the scripted teacher's demonstrations, which may see the truth), or for the worst tilt
+    of magnitude up to ``clear_tilt_rad`` — what a cell that knows only its residual-tilt
+    tolerance after stage 2 must clear (Table III's start)."""
     c, s = math.cos(tilt_rad), math.sin(tilt_rad)
     R_y = np.array([[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]])
-    tips = (lay + np.array([0.0, 0.0, -length])) @ R_y.T
-    lowest = float(tips[:, 2].min()) - r * abs(s)
+    if clear_tilt_rad is None:
+        lowest = _lowest_tip_m(peg_set, tilt_rad)
+    else:
+        lowest = min(_lowest_tip_m(peg_set, float(v)) for v in _tilt_grid(clear_tilt_rad))
     pc = np.array(pivot_pbar_m(peg_set, pivot))
     x0 = float(pc[0] - (R_y @ pc)[0]) + offset_x_m
     return InitialDeviation(grasp_tilt_rad=float(tilt_rad), start_h_m=(x0, 0.0, -lowest + gap_m))

@@ -8,8 +8,13 @@ Per set: load the demonstrations (``demos/<set>.npz``; recorded if absent), fit 
 (method, trial) with ``run_trials`` (parallel, resumable): trial i of a set starts from the same
 state for every method (paired seeds) — residual tilt |θ| ~ U[0°, 10°] with a random sign (θ > 0
 lifts the inner pegs; both signs, as the paper's ±θ demonstrations), offset along X_p
-~ U[−0.5, 0.5] mm — with the sensor noise on (``SensorConfig()``). A trial succeeds when the
-simulator measures every peg at full depth; times are simulated seconds from the start state.
+~ U[−0.5, 0.5] mm — with the sensor noise on (``SensorConfig()``). The start height clears the
+worst residual tilt of the protocol (the cell knows its tolerance after stage 2, not the true
+tilt). A trial ends when the controller's measured completion rule
+(:mod:`multipih.control.completion`) declares the insertion complete; it succeeds when the
+simulator then has every peg at full depth (a claim short of it is a ``false_completion``).
+Times are simulated seconds from the start state to the claim; ``full_depth_t_s`` is the
+truth's.
 Outputs: ``table3.md``, ``table3.csv``, ``summary.json``, ``results.jsonl`` (per trial), PNGs.
 """
 
@@ -26,6 +31,7 @@ from typing import Any
 
 import numpy as np
 
+from multipih.control.completion import CompletionConfig, CompletionDetector
 from multipih.control.insertion import (
     BRANCH_GMR,
     BRANCH_IMC,
@@ -37,6 +43,7 @@ from multipih.exceptions import ConfigError, DataFormatError
 from multipih.experiment.demonstrations import (
     DemoSet,
     TeacherConfig,
+    contact_window_m,
     fit_mask,
     insertion_config,
     load_demos,
@@ -391,7 +398,7 @@ def _sim(
         _CACHE[key] = Sim(
             peg_set_for(set_name, chamfer_mm),
             SceneConfig(drive=drive, n_segments=n_segments),
-            SimConfig(time_limit_s=time_limit_s),
+            SimConfig(time_limit_s=time_limit_s, stop_on_success=False),
             SensorConfig(),
         )
     sim: Sim = _CACHE[key]
@@ -412,13 +419,26 @@ def trial(spec: dict[str, Any]) -> dict[str, Any]:
         spec["set"], spec["drive"], spec["time_limit_s"], spec["chamfer_mm"], spec["n_segments"]
     )
     ps = sim.peg_set
-    dev = stage3_start(ps, spec["tilt_rad"], spec["offset_x_m"])  # pivot: tips' centroid
-    obs = sim.reset(seed=spec["sim_seed"], deviation=dev)
-    ctrl = InsertionController(
-        insertion_config(ps, spec["method"], spec["ctrl_seed"]), _gmr(spec["model"]), spec["S"]
+    # pivot: the tips' centroid; the height clears the worst residual tilt of the protocol (a
+    # cell after stage 2 knows its tolerance, not the true tilt)
+    dev = stage3_start(
+        ps, spec["tilt_rad"], spec["offset_x_m"], clear_tilt_rad=spec["clear_tilt_rad"]
     )
+    obs = sim.reset(seed=spec["sim_seed"], deviation=dev)
+    cfg = insertion_config(
+        ps,
+        spec["method"],
+        spec["ctrl_seed"],
+        contact_within_m=contact_window_m(ps, spec["clear_tilt_rad"]),
+    )
+    ctrl = InsertionController(cfg, _gmr(spec["model"]), spec["S"])
     ctrl.reset(obs)
+    # the controller's own completion rule ends the trial; the truth scores the claim
+    done = CompletionDetector(CompletionConfig(), sim.info.T_world_h, sim.dt_s)
     while not sim.done:
+        if done.update(obs, float(obs.wrench_pbar[2])):
+            sim.declare_inserted("declared inserted (completion rule)")
+            break
         obs = sim.step(ctrl.step(obs))
     out = sim.outcome
     log = ctrl.log
@@ -433,6 +453,7 @@ def trial(spec: dict[str, Any]) -> dict[str, Any]:
         "message": out.message,
         "success": out.success,
         "t_s": out.t_s,
+        "full_depth_t_s": math.nan if sim.full_depth_t_s is None else sim.full_depth_t_s,
         "depth_min_mm": float(gt.peg_depth_m.min()) * 1e3,
         "frac_gmr": log.branch_fraction(BRANCH_GMR) + log.branch_fraction(BRANCH_SAMPLE),
         "frac_imc": log.branch_fraction(BRANCH_IMC),
@@ -461,6 +482,7 @@ def trial_specs(
                     "method": method,
                     "trial": i,
                     "tilt_rad": sign * mag,
+                    "clear_tilt_rad": math.radians(args.tilt_max_deg),
                     "offset_x_m": offset,
                     "sim_seed": sim_seed,
                     "ctrl_seed": ctrl_seed,
