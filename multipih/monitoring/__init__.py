@@ -1,0 +1,29 @@
+"""Contact-state monitoring from the wrist wrench: true labels from the simulator, seed 000's
+EM-GMM monitor and its baselines (issue: contact-state monitoring)."""
+
+from multipih.monitoring.features import N_SIGNALS, SIGNALS, check_signals, signals
+from multipih.monitoring.gmm import BoostingClassifier, FuzzyClassifier, GMMMonitor
+from multipih.monitoring.labels import (
+    STATE_NAMES,
+    ContactState,
+    LabelRules,
+    label_state,
+    parts_in_contact,
+    tilt_deg,
+)
+
+__all__ = [
+    "N_SIGNALS",
+    "SIGNALS",
+    "STATE_NAMES",
+    "BoostingClassifier",
+    "ContactState",
+    "FuzzyClassifier",
+    "GMMMonitor",
+    "LabelRules",
+    "check_signals",
+    "label_state",
+    "parts_in_contact",
+    "signals",
+    "tilt_deg",
+]

@@ -1,0 +1,62 @@
+"""What a contact-state monitor sees: seed 000's twelve signals, from measurements only.
+
+Seed 000 monitors the state from the wrist wrench and the part's pose. Here the twelve signals
+of one control step are the measured wrench in {p̄} (f_x, f_y, f_z, m_x, m_y, m_z) and the
+measured pose of the part through the nominal grasp — O_p̄'s position in the nominal hole frame
+and {p̄}'s rotation vector in it (x, y, z, r_x, r_y, r_z) — in N, N·m, mm and degrees (one
+scale per kind, so that a GMM's covariances are not dominated by the units).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from multipih.exceptions import ConfigError
+from multipih.geometry.transforms import inv_T, so3_log
+from multipih.sim.types import Observation
+
+#: the twelve signals, in order
+SIGNALS = (
+    "f_x_n",
+    "f_y_n",
+    "f_z_n",
+    "m_x_nm",
+    "m_y_nm",
+    "m_z_nm",
+    "x_mm",
+    "y_mm",
+    "z_mm",
+    "r_x_deg",
+    "r_y_deg",
+    "r_z_deg",
+)
+N_SIGNALS = len(SIGNALS)
+
+
+def signals(obs: Observation, T_world_h: np.ndarray) -> np.ndarray:
+    """The twelve signals of one step (see the module docstring); ``T_world_h`` is the
+    *nominal* hole frame (what the cell knows)."""
+    T = inv_T(np.asarray(T_world_h, dtype=float)) @ obs.T_world_pbar
+    out = np.empty(N_SIGNALS)
+    out[:6] = obs.wrench_pbar
+    out[6:9] = T[:3, 3] * 1e3
+    out[9:] = np.degrees(so3_log(T[:3, :3]))
+    return out
+
+
+def check_signals(name: str, X: object, n: int = N_SIGNALS) -> np.ndarray:
+    """``X`` as a finite float array of shape (N, n), else a ConfigError naming ``name``."""
+    try:
+        A = np.asarray(X, dtype=float)
+    except (TypeError, ValueError):
+        raise ConfigError(f"{name}: expected a numeric array, got {type(X).__name__}") from None
+    if A.ndim == 1 and A.shape[0] == n:
+        A = A[None, :]
+    if A.ndim != 2 or A.shape[1] != n:
+        raise ConfigError(f"{name}: expected shape (N, {n}), got {A.shape}")
+    if A.shape[0] == 0:
+        raise ConfigError(f"{name}: expected at least one sample, got none")
+    if not np.all(np.isfinite(A)):
+        k = int(np.argwhere(~np.isfinite(A))[0][0])
+        raise ConfigError(f"{name}: expected finite values, row {k} has NaN or inf")
+    return A

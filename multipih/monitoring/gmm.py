@@ -1,0 +1,321 @@
+"""Seed 000's EM-GMM contact-state monitor, our joint variant, and the paper's baselines.
+
+**EM-GMM, per signal (seed 000).** For every contact state and every one of the twelve signals a
+one-dimensional Gaussian mixture of ``per_signal_k`` (3) components is fitted by EM
+(scikit-learn's ``GaussianMixture`` through :func:`multipih.learning.fit_gmm`); a sample's
+log-likelihood under a state is the sum over signals (the signals taken as independent given
+the state), and the monitor names the state of the largest likelihood.
+
+**EM-GMM, joint (ours).** One full-covariance mixture per state over all twelve signals, K by
+BIC: the signals are far from independent given the state (the moments are forces times lever
+arms; the pose and the wrench move together).
+
+Both standardise each signal by the training data's mean and standard deviation first (one scale
+per signal; the covariances' regularisation then means the same in every unit).
+
+**Baselines** (seed 000's Tables 1–4): the conventional fuzzy classifier (one Gaussian
+membership per state and signal from the signal's mean and standard deviation in that state,
+combined by the minimum — fuzzy AND — and the state of the largest combined membership) and
+stochastic gradient boosting (scikit-learn's ``GradientBoostingClassifier`` with
+``subsample`` < 1).
+
+Every monitor has ``fit(X, y)``, ``predict(X)``, ``predict_proba(X)``; the GMM monitors and the
+fuzzy classifier save and load as plain arrays (``.npz``, no pickle).
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Iterable
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from scipy.special import logsumexp
+
+from multipih.exceptions import ConfigError, DataFormatError
+from multipih.learning.gmm import GaussianMixtureModel, fit_gmm
+from multipih.monitoring.features import N_SIGNALS, check_signals
+
+VARIANTS = ("per_signal", "joint")
+_FORMAT = "multipih-monitor"
+_VERSION = 1
+
+
+def _check_labels(y: Any, n: int) -> np.ndarray:
+    lab = np.asarray(y)
+    if lab.shape != (n,):
+        raise ConfigError(f"y: expected {n} labels (one per sample), got shape {lab.shape}")
+    if lab.dtype.kind not in "iu":
+        raise ConfigError(f"y: expected integer state labels, got dtype {lab.dtype}")
+    return lab.astype(np.int64)
+
+
+class _Fitted:
+    """Shared: the state list, the standardisation and the unfitted-use error."""
+
+    states_: np.ndarray | None = None
+    mean_: np.ndarray
+    scale_: np.ndarray
+
+    def _need_fit(self) -> np.ndarray:
+        if self.states_ is None:
+            raise ConfigError(f"{type(self).__name__}: not fitted (call fit(X, y) or load())")
+        return self.states_
+
+    def _standardise_fit(self, X: np.ndarray) -> np.ndarray:
+        self.mean_ = X.mean(axis=0)
+        sd = X.std(axis=0)
+        self.scale_ = np.where(sd > 1e-12, sd, 1.0)
+        return (X - self.mean_) / self.scale_
+
+    def _standardise(self, X: Any) -> np.ndarray:
+        self._need_fit()
+        A = check_signals("X", X, int(self.mean_.shape[0]))
+        return (A - self.mean_) / self.scale_
+
+    def log_likelihood(self, X: Any) -> np.ndarray:  # pragma: no cover - overridden
+        raise NotImplementedError
+
+    def predict_proba(self, X: Any) -> np.ndarray:
+        """Posterior over the fitted states (uniform prior), shape (N, n_states)."""
+        ll = self.log_likelihood(X)
+        return np.exp(ll - logsumexp(ll, axis=1, keepdims=True))
+
+    def predict(self, X: Any) -> np.ndarray:
+        """The state of the largest likelihood per sample."""
+        states = self._need_fit()
+        return states[np.argmax(self.log_likelihood(X), axis=1)]
+
+
+class GMMMonitor(_Fitted):
+    """EM-GMM contact-state monitor (see the module docstring).
+
+    Args:
+        variant: ``"per_signal"`` (seed 000) or ``"joint"`` (ours).
+        per_signal_k: components per signal and state (per_signal).
+        k_range: the K tried by BIC per state (joint).
+        reg_covar: regularisation of the covariances (standardised units).
+        seed: EM's seed.
+        n_init: EM restarts per fit.
+    """
+
+    def __init__(
+        self,
+        variant: str = "joint",
+        *,
+        per_signal_k: int = 3,
+        k_range: Iterable[int] = range(1, 7),
+        reg_covar: float = 1e-3,
+        seed: int = 0,
+        n_init: int = 2,
+    ) -> None:
+        if variant not in VARIANTS:
+            raise ConfigError(f"variant: expected one of {list(VARIANTS)}, got {variant!r}")
+        if not isinstance(per_signal_k, int) or per_signal_k < 1:
+            raise ConfigError(f"per_signal_k: expected an int >= 1, got {per_signal_k!r}")
+        self.variant = variant
+        self.per_signal_k = per_signal_k
+        self.k_range = tuple(k_range)
+        self.reg_covar = float(reg_covar)
+        self.seed = int(seed)
+        self.n_init = int(n_init)
+        self.states_ = None
+        self.models_: list[list[GaussianMixtureModel]] = []
+
+    def fit(self, X: Any, y: Any) -> GMMMonitor:
+        A = check_signals("X", X, np.asarray(X).shape[-1] if np.ndim(X) == 2 else N_SIGNALS)
+        lab = _check_labels(y, A.shape[0])
+        Z = self._standardise_fit(A)
+        states = np.unique(lab)
+        rng = np.random.default_rng(self.seed)
+        models: list[list[GaussianMixtureModel]] = []
+        for s in states:
+            Zs = Z[lab == s]
+            if self.variant == "joint":
+                ks = [k for k in self.k_range if k <= Zs.shape[0]] or [1]
+                fit = fit_gmm(Zs, k_range=ks, rng=rng, reg_covar=self.reg_covar, n_init=self.n_init)
+                models.append([fit.model])
+            else:
+                row = []
+                for j in range(Zs.shape[1]):
+                    k = min(self.per_signal_k, Zs.shape[0])
+                    fit = fit_gmm(
+                        Zs[:, j : j + 1],
+                        k_range=[k],
+                        rng=rng,
+                        reg_covar=self.reg_covar,
+                        n_init=self.n_init,
+                    )
+                    row.append(fit.model)
+                models.append(row)
+        self.states_ = states
+        self.models_ = models
+        return self
+
+    def log_likelihood(self, X: Any) -> np.ndarray:
+        """log p(x | state) per sample and fitted state, shape (N, n_states)."""
+        Z = self._standardise(X)
+        out = np.empty((Z.shape[0], len(self.models_)))
+        for i, row in enumerate(self.models_):
+            if self.variant == "joint":
+                out[:, i] = row[0].log_pdf(Z)
+            else:
+                out[:, i] = sum(m.log_pdf(Z[:, j : j + 1]) for j, m in enumerate(row))
+        return out
+
+    # -- plain-array persistence -------------------------------------------------------------
+
+    def save(self, path: str | os.PathLike[str]) -> Path:
+        states = self._need_fit()
+        arrays: dict[str, np.ndarray] = {
+            "format": np.array(_FORMAT),
+            "version": np.array(_VERSION),
+            "kind": np.array("gmm"),
+            "variant": np.array(self.variant),
+            "states": states,
+            "mean": self.mean_,
+            "scale": self.scale_,
+        }
+        for i, row in enumerate(self.models_):
+            for j, m in enumerate(row):
+                arrays[f"m{i}_{j}_weights"] = m.weights
+                arrays[f"m{i}_{j}_means"] = m.means
+                arrays[f"m{i}_{j}_covariances"] = m.covariances
+        p = Path(path)
+        p.parent.mkdir(parents=True, exist_ok=True)
+        with open(p, "wb") as fh:
+            np.savez_compressed(fh, **arrays)  # type: ignore[arg-type]
+        return p
+
+    @classmethod
+    def load(cls, path: str | os.PathLike[str]) -> GMMMonitor:
+        d = _load_arrays(path, "gmm")
+        mon = cls(str(d["variant"][()]))
+        mon.states_ = d["states"].astype(np.int64)
+        mon.mean_, mon.scale_ = d["mean"].astype(float), d["scale"].astype(float)
+        n_sig = 1 if mon.variant == "joint" else int(mon.mean_.shape[0])
+        try:
+            mon.models_ = [
+                [
+                    GaussianMixtureModel(
+                        d[f"m{i}_{j}_weights"], d[f"m{i}_{j}_means"], d[f"m{i}_{j}_covariances"]
+                    )
+                    for j in range(n_sig)
+                ]
+                for i in range(len(mon.states_))
+            ]
+        except KeyError as exc:
+            raise DataFormatError(f"{path}: missing array {exc}") from None
+        return mon
+
+
+class FuzzyClassifier(_Fitted):
+    """Seed 000's conventional fuzzy classifier (see the module docstring)."""
+
+    def __init__(self) -> None:
+        self.states_ = None
+
+    def fit(self, X: Any, y: Any) -> FuzzyClassifier:
+        A = check_signals("X", X, np.asarray(X).shape[-1] if np.ndim(X) == 2 else N_SIGNALS)
+        lab = _check_labels(y, A.shape[0])
+        Z = self._standardise_fit(A)
+        states = np.unique(lab)
+        self.mu_ = np.stack([Z[lab == s].mean(axis=0) for s in states])
+        sd = np.stack([Z[lab == s].std(axis=0) for s in states])
+        self.sigma_ = np.maximum(sd, 1e-6)
+        self.states_ = states
+        return self
+
+    def log_likelihood(self, X: Any) -> np.ndarray:
+        """log of each state's combined membership: the minimum over the signals of
+        log exp(−(x − μ)² / 2σ²), shape (N, n_states)."""
+        Z = self._standardise(X)
+        d = (Z[:, None, :] - self.mu_[None]) / self.sigma_[None]
+        return np.min(-0.5 * d * d, axis=2)
+
+    def save(self, path: str | os.PathLike[str]) -> Path:
+        states = self._need_fit()
+        p = Path(path)
+        p.parent.mkdir(parents=True, exist_ok=True)
+        with open(p, "wb") as fh:
+            np.savez_compressed(
+                fh,
+                format=np.array(_FORMAT),
+                version=np.array(_VERSION),
+                kind=np.array("fuzzy"),
+                states=states,
+                mean=self.mean_,
+                scale=self.scale_,
+                mu=self.mu_,
+                sigma=self.sigma_,
+            )
+        return p
+
+    @classmethod
+    def load(cls, path: str | os.PathLike[str]) -> FuzzyClassifier:
+        d = _load_arrays(path, "fuzzy")
+        f = cls()
+        try:
+            f.states_ = d["states"].astype(np.int64)
+            f.mean_, f.scale_ = d["mean"].astype(float), d["scale"].astype(float)
+            f.mu_, f.sigma_ = d["mu"].astype(float), d["sigma"].astype(float)
+        except KeyError as exc:
+            raise DataFormatError(f"{path}: missing array {exc}") from None
+        return f
+
+
+class BoostingClassifier:
+    """Stochastic gradient boosting (scikit-learn's ``GradientBoostingClassifier``, subsample
+    < 1), the paper's SGB baseline. Not saved (a scikit-learn model would need pickle)."""
+
+    def __init__(
+        self, *, n_estimators: int = 100, subsample: float = 0.5, max_depth: int = 3, seed: int = 0
+    ) -> None:
+        if not 0.0 < subsample < 1.0:
+            raise ConfigError(f"subsample: expected a value in (0, 1), got {subsample!r}")
+        from sklearn.ensemble import GradientBoostingClassifier
+
+        self._clf = GradientBoostingClassifier(
+            n_estimators=n_estimators, subsample=subsample, max_depth=max_depth, random_state=seed
+        )
+        self._fitted = False
+
+    def fit(self, X: Any, y: Any) -> BoostingClassifier:
+        A = check_signals("X", X, np.asarray(X).shape[-1] if np.ndim(X) == 2 else N_SIGNALS)
+        self._n = A.shape[1]
+        self._clf.fit(A, _check_labels(y, A.shape[0]))
+        self._fitted = True
+        return self
+
+    def _check(self, X: Any) -> np.ndarray:
+        if not self._fitted:
+            raise ConfigError("BoostingClassifier: not fitted (call fit(X, y))")
+        return check_signals("X", X, self._n)
+
+    def predict(self, X: Any) -> np.ndarray:
+        return np.asarray(self._clf.predict(self._check(X)), dtype=np.int64)
+
+    def predict_proba(self, X: Any) -> np.ndarray:
+        return np.asarray(self._clf.predict_proba(self._check(X)))
+
+
+def _load_arrays(path: str | os.PathLike[str], kind: str) -> dict[str, np.ndarray]:
+    import zipfile
+    import zlib
+
+    p = Path(path)
+    try:
+        with open(p, "rb") as fh, np.load(fh, allow_pickle=False) as data:
+            d = {k: data[k] for k in data.files}
+    except FileNotFoundError:
+        raise DataFormatError(f"{p}: no such file") from None
+    except (zipfile.BadZipFile, zlib.error, EOFError, OSError, ValueError, AttributeError) as exc:
+        raise DataFormatError(f"{p}: damaged or not a monitor file ({exc})") from None
+    if str(d.get("format", np.array(""))[()]) != _FORMAT:
+        raise DataFormatError(f"{p}: not a multipih monitor file")
+    if int(d["version"][()]) != _VERSION:
+        raise DataFormatError(f"{p}: unsupported monitor version {int(d['version'][()])}")
+    if str(d["kind"][()]) != kind:
+        raise DataFormatError(f"{p}: a {d['kind'][()]!s} monitor, not a {kind} one")
+    return d

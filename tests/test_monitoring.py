@@ -1,0 +1,167 @@
+"""Contact-state monitoring: the true labeller and the monitors' API and persistence."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from multipih.exceptions import ConfigError, DataFormatError
+from multipih.geometry import hull_pair, load_set
+from multipih.geometry.transforms import make_T, roty
+from multipih.monitoring import (
+    N_SIGNALS,
+    BoostingClassifier,
+    ContactState,
+    FuzzyClassifier,
+    GMMMonitor,
+    LabelRules,
+    label_state,
+)
+from multipih.sim.types import Contact, GroundTruth, InitialDeviation
+
+Q1 = load_set("Q1")
+
+
+def _gt(depth, lateral, tilt_deg=0.0, contacts=()) -> GroundTruth:
+    T = make_T(roty(math.radians(tilt_deg)), np.zeros(3))
+    return GroundTruth(
+        t_s=0.0,
+        deviation=InitialDeviation(),
+        T_world_p=T,
+        T_world_h=np.eye(4),
+        T_h_p=T,
+        peg_depth_m=np.asarray(depth, dtype=float),
+        peg_lateral_m=np.asarray(lateral, dtype=float),
+        max_penetration_m=0.0,
+        wrench_true_pbar=np.zeros(6),
+        contacts=tuple(contacts),
+    )
+
+
+def _contact(a: str = "peg4", b: str = "hole4_seg3") -> Contact:
+    return Contact(a, b, np.zeros(3), np.array([1.0, 0, 0]), np.zeros(3), 0.0)
+
+
+def test_labels_follow_the_documented_rules() -> None:
+    n, l = Q1.n_pegs, Q1.peg_length_m
+    i, j = hull_pair(Q1)
+    out = np.full(n, -0.02)  # every tip 20 mm above the face
+    zero = np.zeros(n)
+    assert label_state(_gt(out, zero), Q1) is ContactState.FREE
+    # touching the top face (the peg plate's peg on the hole plate's surface)
+    assert label_state(_gt(out, zero, 40, [_contact("peg4", "hole_top_surface")]), Q1) is (
+        ContactState.TOUCH
+    )
+    # both hull tips 2 mm in their holes at 40°: the constrained state
+    d = out.copy()
+    d[[i, j]] = 0.002
+    assert label_state(_gt(d, zero, 40, [_contact()]), Q1) is ContactState.CONSTRAINED
+    # only one hull tip in: touching
+    d1 = out.copy()
+    d1[i] = 0.002
+    assert label_state(_gt(d1, zero, 40, [_contact()]), Q1) is ContactState.TOUCH
+    # a hull tip "deep" but 10 mm beside its hole (on the face): not in
+    far = zero.copy()
+    far[j] = 0.01
+    assert label_state(_gt(d, far, 40, [_contact()]), Q1) is ContactState.TOUCH
+    # in the holes at 5°: tilted insertion; upright with every peg in: aligned
+    all_in = np.full(n, 0.01)
+    assert label_state(_gt(all_in, zero, 5, [_contact()]), Q1) is ContactState.TILTED
+    assert label_state(_gt(all_in, zero, 0.3, [_contact()]), Q1) is ContactState.ALIGNED
+    # loose pegs sliding without a contact are still in the holes
+    assert label_state(_gt(all_in, zero, 0.3), Q1) is ContactState.ALIGNED
+    # seated: every tip within 0.2 mm of full depth
+    assert label_state(_gt(np.full(n, l - 1e-4), zero), Q1) is ContactState.SEATED
+
+
+def test_label_rules_are_checked() -> None:
+    with pytest.raises(ConfigError, match="constrained_min_tilt_deg"):
+        LabelRules(aligned_max_tilt_deg=5.0, constrained_min_tilt_deg=3.0)
+    with pytest.raises(ConfigError, match="gt: expected 7 pegs"):
+        label_state(_gt(np.zeros(3), np.zeros(3)), Q1)
+
+
+def _blobs(n_per: int = 300, seed: int = 0) -> tuple[np.ndarray, np.ndarray]:
+    """Three states, correlated 12-D Gaussians with different means (a toy stand-in)."""
+    par = np.random.default_rng(100)  # the states' distributions: the same for every draw
+    rng = np.random.default_rng(seed)
+    X, y = [], []
+    for s in range(3):
+        A = par.normal(size=(N_SIGNALS, N_SIGNALS)) * 0.3 + np.eye(N_SIGNALS)
+        mu = 3.0 * s * par.normal(size=N_SIGNALS)
+        X.append(rng.normal(size=(n_per, N_SIGNALS)) @ A + mu)
+        y.append(np.full(n_per, s * 2))  # labels need not be 0..k-1
+    return np.concatenate(X), np.concatenate(y)
+
+
+@pytest.mark.parametrize(
+    "make",
+    [
+        lambda: GMMMonitor("joint", k_range=range(1, 3)),
+        lambda: GMMMonitor("per_signal"),
+        FuzzyClassifier,
+        lambda: BoostingClassifier(n_estimators=30),
+    ],
+)
+def test_monitors_classify_separable_states(make) -> None:
+    X, y = _blobs()
+    Xt, yt = _blobs(100, seed=1)
+    mon = make().fit(X, y)
+    pred = mon.predict(Xt)
+    assert set(np.unique(pred)) <= {0, 2, 4}
+    assert np.mean(pred == yt) > 0.9
+    p = mon.predict_proba(Xt[:5])
+    assert p.shape == (5, 3) and np.allclose(p.sum(axis=1), 1.0)
+
+
+@pytest.mark.parametrize("cls", [GMMMonitor, FuzzyClassifier])
+def test_monitors_save_and_load_as_plain_arrays(cls, tmp_path: Path) -> None:
+    X, y = _blobs(150)
+    mon = (cls("per_signal") if cls is GMMMonitor else cls()).fit(X, y)
+    path = mon.save(tmp_path / "m.npz")
+    np.load(path, allow_pickle=False)  # plain arrays, no pickle
+    back = cls.load(path)
+    np.testing.assert_array_equal(back.predict(X), mon.predict(X))
+    np.testing.assert_allclose(back.log_likelihood(X), mon.log_likelihood(X))
+    other = FuzzyClassifier if cls is GMMMonitor else GMMMonitor
+    with pytest.raises(DataFormatError, match="monitor, not a"):
+        other.load(path)
+
+
+def test_bad_input_is_a_clear_error(tmp_path: Path) -> None:
+    X, y = _blobs(60)
+    with pytest.raises(ConfigError, match="not fitted"):
+        GMMMonitor().predict(X)
+    mon = GMMMonitor(k_range=[1]).fit(X, y)
+    with pytest.raises(ConfigError, match=r"X: expected shape \(N, 12\), got \(180, 11\)"):
+        mon.predict(X[:, :11])
+    bad = X.copy()
+    bad[7, 3] = np.nan
+    with pytest.raises(ConfigError, match="row 7 has NaN"):
+        mon.predict(bad)
+    with pytest.raises(ConfigError, match="y: expected 180 labels"):
+        GMMMonitor().fit(X, y[:10])
+    with pytest.raises(ConfigError, match="variant"):
+        GMMMonitor("mixture")
+    (tmp_path / "junk.npz").write_bytes(b"not a zip")
+    with pytest.raises(DataFormatError, match="junk.npz: damaged or not a monitor file"):
+        GMMMonitor.load(tmp_path / "junk.npz")
+
+
+def test_labels_of_placed_scenes_in_the_simulator() -> None:
+    from multipih.model import SceneConfig
+    from multipih.sim import Sim
+
+    sim = Sim(Q1, SceneConfig(drive="wrist"))
+    l = Q1.peg_length_m
+    sim.reset(0)  # tips 20 mm above the plate
+    assert label_state(sim.ground_truth(with_contacts=True), Q1) is ContactState.FREE
+    # placed upright with the tips 5 mm down their holes
+    sim.reset(0, InitialDeviation(start_h_m=(0.0, 0.0, l - 0.005)))
+    assert label_state(sim.ground_truth(with_contacts=True), Q1) is ContactState.ALIGNED
+    # placed at full depth
+    sim.reset(0, InitialDeviation(start_h_m=(0.0, 0.0, 0.00005)))
+    assert label_state(sim.ground_truth(with_contacts=True), Q1) is ContactState.SEATED
