@@ -147,7 +147,7 @@ def test_bad_input_is_a_clear_error(tmp_path: Path) -> None:
     with pytest.raises(ConfigError, match="variant"):
         GMMMonitor("mixture")
     (tmp_path / "junk.npz").write_bytes(b"not a zip")
-    with pytest.raises(DataFormatError, match="junk.npz: damaged or not a monitor file"):
+    with pytest.raises(DataFormatError, match=r"junk\.npz: damaged or not a monitor file"):
         GMMMonitor.load(tmp_path / "junk.npz")
 
 
