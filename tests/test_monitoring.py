@@ -41,7 +41,7 @@ def _gt(depth, lateral, tilt_deg=0.0, contacts=()) -> GroundTruth:
     )
 
 
-def _contact(a: str = "peg4", b: str = "hole4_seg3") -> Contact:
+def _contact(a: str = "peg9", b: str = "hole_top_surface") -> Contact:
     return Contact(a, b, np.zeros(3), np.array([1.0, 0, 0]), np.zeros(3), 0.0)
 
 
@@ -59,6 +59,13 @@ def test_labels_follow_the_documented_rules() -> None:
     d = out.copy()
     d[[i, j]] = 0.002
     assert label_state(_gt(d, zero, 40, [_contact()]), Q1) is ContactState.CONSTRAINED
+    # ... and as stage 1 leaves it: the tip centres still above the face, each hull peg
+    # touching its own hole's ring
+    rims = [_contact(f"peg{i}", f"hole{i}_seg2"), _contact(f"hole{j}_seg9", f"peg{j}")]
+    assert label_state(_gt(out, zero, 40, rims), Q1) is ContactState.CONSTRAINED
+    # one of them touching another hole's ring: not in
+    wrong = [_contact(f"peg{i}", f"hole{i}_seg2"), _contact(f"peg{j}", f"hole{i}_seg9")]
+    assert label_state(_gt(out, zero, 40, wrong), Q1) is ContactState.TOUCH
     # only one hull tip in: touching
     d1 = out.copy()
     d1[i] = 0.002
@@ -165,3 +172,41 @@ def test_labels_of_placed_scenes_in_the_simulator() -> None:
     # placed at full depth
     sim.reset(0, InitialDeviation(start_h_m=(0.0, 0.0, 0.00005)))
     assert label_state(sim.ground_truth(with_contacts=True), Q1) is ContactState.SEATED
+
+
+def test_splits_by_episode_are_disjoint_and_seeded() -> None:
+    from multipih.monitoring.dataset import per_state_sample, split_by_episode, split_by_sample
+
+    tr, te = split_by_episode(10, 0.3, seed=4)
+    assert len(te) == 3 and len(tr) == 7 and not set(tr) & set(te)
+    assert set(tr) | set(te) == set(range(10))
+    np.testing.assert_array_equal(split_by_episode(10, 0.3, seed=4)[1], te)
+    a, b = split_by_sample(100, 0.25, seed=1)
+    assert len(b) == 25 and not set(a) & set(b)
+    y = np.array([0] * 50 + [3] * 5)
+    idx = per_state_sample(y, 10, seed=0)
+    assert np.count_nonzero(y[idx] == 0) == 10 and np.count_nonzero(y[idx] == 3) == 5
+    with pytest.raises(ConfigError, match="n_episodes"):
+        split_by_episode(1, 0.3, seed=0)
+
+
+def test_labelled_episode_round_trip_and_damage(tmp_path: Path) -> None:
+    from multipih.monitoring.dataset import LabelledEpisode
+
+    rng = np.random.default_rng(0)
+    ep = LabelledEpisode(
+        X=rng.normal(size=(40, N_SIGNALS)),
+        y=rng.integers(0, 6, size=40),
+        t_s=np.arange(40) * 0.01,
+        stage=np.zeros(40, dtype=np.int64),
+        set_name="Q1",
+        seed=7,
+        success=True,
+    )
+    back = LabelledEpisode.load(ep.save(tmp_path / "e.npz"))
+    np.testing.assert_allclose(back.X, ep.X, atol=1e-5)  # float32 on disk
+    np.testing.assert_array_equal(back.y, ep.y)
+    assert back.seed == 7 and back.success and back.set_name == "Q1"
+    (tmp_path / "bad.npz").write_bytes(b"\x00" * 10)
+    with pytest.raises(DataFormatError, match=r"bad\.npz: damaged or not a monitoring episode"):
+        LabelledEpisode.load(tmp_path / "bad.npz")

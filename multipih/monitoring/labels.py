@@ -12,8 +12,7 @@ state                   rule (first that applies, top to bottom)
                         and no tip below the top face
 ``TOUCH``               otherwise, unless both hull pegs are in their holes: first contact, a
                         rim, the top face (stage 1's search), one peg in
-``CONSTRAINED``         both hull pegs in (tip below the top face, its centre within the hole's
-                        mouth, ``R + chamfer`` from the axis) and the plate tilted by at least
+``CONSTRAINED``         both hull pegs in their holes and the plate tilted by at least
                         ``constrained_min_tilt_deg`` (stages 1–2: θ = 20°–60°)
 ``TILTED``              hull pegs in, tilt between ``aligned_max_tilt_deg`` and that (stage 3's
                         tilted partial insertion, the paper's first insertion mode; its residual
@@ -22,7 +21,11 @@ state                   rule (first that applies, top to bottom)
                         upright (sliding in); upright with a peg not in is ``TOUCH``
 ======================  =========================================================================
 
-The tilt is the angle between the peg plate's and the hole plate's normals (true frames).
+A peg is **in its hole** when it touches that hole's own ring (a contact between ``peg{k}`` and
+a ``hole{k}_…`` geom: in the constrained state the tilted tip dips into the mouth by a fraction
+of a millimetre, its centre still above the top face) or its tip centre is below the top face
+within the hole's mouth (``R + chamfer`` from the axis; loose pegs slide without touching). The
+tilt is the angle between the peg plate's and the hole plate's normals (true frames).
 """
 
 from __future__ import annotations
@@ -102,6 +105,18 @@ def parts_in_contact(gt: GroundTruth) -> bool:
     return False
 
 
+def ring_contacts(gt: GroundTruth, n_pegs: int) -> np.ndarray:
+    """Per peg: does it touch its own hole's ring (``peg{k}`` with a ``hole{k}_…`` geom)?"""
+    out = np.zeros(n_pegs, dtype=bool)
+    for c in gt.contacts:
+        for a, b in ((c.geom1, c.geom2), (c.geom2, c.geom1)):
+            if a.startswith("peg") and a[3:].isdigit() and b.startswith(f"hole{a[3:]}_"):
+                k = int(a[3:])
+                if k < n_pegs:
+                    out[k] = True
+    return out
+
+
 def label_state(
     gt: GroundTruth, peg_set: PegHoleSet, rules: LabelRules | None = None
 ) -> ContactState:
@@ -121,7 +136,7 @@ def label_state(
     if not touching and float(depth.max()) <= r.in_hole_depth_m:
         return ContactState.FREE
     mouth = peg_set.hole_radius_m + peg_set.chamfer_mm * 1e-3
-    inside = (depth > r.in_hole_depth_m) & (lateral <= mouth)
+    inside = ((depth > r.in_hole_depth_m) & (lateral <= mouth)) | ring_contacts(gt, peg_set.n_pegs)
     i, j = hull_pair(peg_set)
     if not (inside[i] and inside[j]):
         return ContactState.TOUCH

@@ -1,0 +1,415 @@
+"""Contact-state monitoring from F/T: seed 000's EM-GMM monitor and its baselines on labelled
+whole-strategy episodes, scored on held-out episodes.
+
+``multipih experiment monitoring --sets Q1 Q2 Q3 --episodes 20 --out DIR`` records N honest
+pipeline episodes per set (resumable trials, one ``episodes/<id>.npz`` each: per 10 ms the
+twelve signals of seed 000 from measurements and the true contact state from the simulator,
+:mod:`multipih.monitoring`), then per set splits them **by episode** (``--test-fraction`` of
+the episodes are never seen in training), draws seed 000's test protocol (up to 250 samples per
+state from the test episodes) and fits, times and scores every monitor: EM-GMM per signal (seed
+000), EM-GMM joint (ours, K by BIC), the conventional fuzzy classifier and stochastic gradient
+boosting. The same monitors scored on a split by *sample* (every episode in both halves) show
+how much the autocorrelation of neighbouring samples flatters a classifier. Training uses up to
+``--train-per-state`` samples per state (spread over the training episodes). Writes
+``monitoring.md`` / ``monitoring.csv`` (the classification success rate, CSR, and the training
+time beside seed 000's Tables 1–4), ``confusion_<set>.png`` (the joint EM-GMM's confusion matrix
+on the held-out episodes), ``summary.json``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import json
+import math
+import time
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from multipih.experiment.episode import git_revision
+from multipih.experiment.options import add_sets_argument, check_sets, existing, print_report
+from multipih.experiment.runner import (
+    add_force_new_argument,
+    add_scheduler_argument,
+    check_scheduler,
+    run_trials,
+)
+from multipih.monitoring import (
+    N_SIGNALS,
+    STATE_NAMES,
+    BoostingClassifier,
+    FuzzyClassifier,
+    GMMMonitor,
+    LabelRules,
+    label_state,
+    signals,
+)
+from multipih.monitoring.dataset import (
+    LabelledEpisode,
+    per_state_sample,
+    split_by_episode,
+    split_by_sample,
+)
+
+#: seed 000's classification success rates [%] (Tables 1-4: two test sets) and training times [s]
+PAPER = {
+    "EM-GMM": ("95.1 / 97.4", "15.8"),
+    "GS-FCA": ("71.4 / 73.6", "197.9"),
+    "SGB": ("67.5 / 68.7", "77.2"),
+    "CFC": ("30.8 / 32.5", "0.001"),
+}
+METHODS = ("gmm_joint", "gmm_per_signal", "fuzzy", "sgb")
+LABELS = {
+    "gmm_joint": "EM-GMM, joint full covariance (ours)",
+    "gmm_per_signal": "EM-GMM, per signal, 3 components (seed 000)",
+    "fuzzy": "conventional fuzzy classifier (CFC)",
+    "sgb": "stochastic gradient boosting (SGB)",
+}
+PAPER_ROW = {"gmm_joint": "EM-GMM", "gmm_per_signal": "EM-GMM", "fuzzy": "CFC", "sgb": "SGB"}
+_STAGES = {"stage1": 0, "stage2": 1, "stage3": 2}
+OUTPUTS = ("results.jsonl", "settings.json", "summary.json", "monitoring.md", "monitoring.csv")
+
+
+def record_episode(
+    set_name: str,
+    seed: int,
+    *,
+    every: int = 5,
+    rules: LabelRules | None = None,
+) -> LabelledEpisode:
+    """One honest pipeline episode (the default truth spread) and its labelled samples, every
+    ``every``-th control step."""
+    from multipih.experiment.pipeline import _sim, make_strategy
+    from multipih.scenario import draw_scenario
+
+    sim = _sim(set_name, "ur5e")
+    ps = sim.peg_set
+    scn = draw_scenario(ps, np.random.default_rng(seed))
+    strategy = make_strategy(sim, seed=seed, belief=scn.belief)
+    obs = sim.reset(seed, scn.truth)
+    strategy.reset(obs)
+    T_h = sim.info.T_world_h  # the nominal hole frame: what the cell knows
+    X, y, t, st = [], [], [], []
+    k = 0
+    while not sim.done:
+        if strategy.finished:
+            if strategy.inserted:
+                sim.declare_inserted("stage 3 declared the insertion complete")
+            else:
+                sim.abort(strategy.failure or "strategy finished without inserting")
+            break
+        obs = sim.step(strategy.step(obs))
+        k += 1
+        if k % every:
+            continue
+        X.append(signals(obs, T_h))
+        y.append(int(label_state(sim.ground_truth(with_contacts=True), ps, rules)))
+        t.append(obs.t_s)
+        st.append(_STAGES.get(strategy.stage.value, 3))
+    return LabelledEpisode(
+        X=np.asarray(X, dtype=float).reshape(-1, N_SIGNALS),
+        y=np.asarray(y, dtype=np.int64),
+        t_s=np.asarray(t, dtype=float),
+        stage=np.asarray(st, dtype=np.int64),
+        set_name=set_name,
+        seed=int(seed),
+        success=bool(sim.outcome.success),
+    )
+
+
+def episode_trial(spec: dict[str, Any]) -> dict[str, Any]:
+    """One recorded episode (module level, for ``run_trials``)."""
+    ep = record_episode(spec["set"], int(spec["seed"]), every=int(spec["every"]))
+    path = ep.save(Path(spec["out"]) / "episodes" / f"{spec['id']}.npz")
+    counts = {STATE_NAMES[s]: int(np.count_nonzero(ep.y == s)) for s in range(len(STATE_NAMES))}
+    return {
+        "set": spec["set"],
+        "seed": int(spec["seed"]),
+        "success": ep.success,
+        "samples": int(ep.y.shape[0]),
+        "counts": counts,
+        "path": str(path),
+    }
+
+
+def _make(method: str, seed: int) -> Any:
+    if method == "gmm_joint":
+        return GMMMonitor("joint", k_range=range(1, 7), seed=seed)
+    if method == "gmm_per_signal":
+        return GMMMonitor("per_signal", per_signal_k=3, seed=seed)
+    if method == "fuzzy":
+        return FuzzyClassifier()
+    return BoostingClassifier(n_estimators=100, subsample=0.5, seed=seed)
+
+
+def _per_step_us(model: Any, X: np.ndarray, n: int = 300) -> float:
+    """Median wall time of one single-sample prediction [µs] (the in-loop cost)."""
+    t = []
+    for i in range(min(n, X.shape[0])):
+        x = X[i : i + 1]
+        t0 = time.perf_counter()
+        model.predict(x)
+        t.append(time.perf_counter() - t0)
+    return float(np.median(t) * 1e6) if t else float("nan")
+
+
+def _counts(y: np.ndarray) -> dict[str, int]:
+    return {STATE_NAMES[int(s)]: int(np.count_nonzero(y == s)) for s in np.unique(y)}
+
+
+def evaluate_set(
+    episodes: list[LabelledEpisode],
+    *,
+    test_fraction: float,
+    train_per_state: int,
+    test_per_state: int,
+    seed: int,
+) -> dict[str, Any]:
+    """Fit and score every monitor on one set's episodes (see the module docstring)."""
+    tr_idx, te_idx = split_by_episode(len(episodes), test_fraction, seed)
+    X_tr_all = np.concatenate([episodes[i].X for i in tr_idx])
+    y_tr_all = np.concatenate([episodes[i].y for i in tr_idx])
+    X_te_all = np.concatenate([episodes[i].X for i in te_idx])
+    y_te_all = np.concatenate([episodes[i].y for i in te_idx])
+    tr = per_state_sample(y_tr_all, train_per_state, seed)
+    te = per_state_sample(y_te_all, test_per_state, seed + 1)
+    X_tr, y_tr, X_te, y_te = X_tr_all[tr], y_tr_all[tr], X_te_all[te], y_te_all[te]
+    # the leaky comparison: every episode's samples in both halves
+    X_all = np.concatenate([e.X for e in episodes])
+    y_all = np.concatenate([e.y for e in episodes])
+    s_tr, s_te = split_by_sample(y_all.shape[0], test_fraction, seed)
+    s_tr = s_tr[per_state_sample(y_all[s_tr], train_per_state, seed)]
+    s_te = s_te[per_state_sample(y_all[s_te], test_per_state, seed + 1)]
+    out: dict[str, Any] = {
+        "train_episodes": [int(episodes[i].seed) for i in tr_idx],
+        "test_episodes": [int(episodes[i].seed) for i in te_idx],
+        "train_samples": {
+            STATE_NAMES[s]: int(np.count_nonzero(y_tr == s)) for s in np.unique(y_tr)
+        },
+        "test_samples": {STATE_NAMES[s]: int(np.count_nonzero(y_te == s)) for s in np.unique(y_te)},
+        "methods": {},
+    }
+    n_states = len(STATE_NAMES)
+    for m in METHODS:
+        t0 = time.perf_counter()
+        model = _make(m, seed).fit(X_tr, y_tr)
+        fit_s = time.perf_counter() - t0
+        pred = model.predict(X_te)
+        conf = np.zeros((n_states, n_states), dtype=np.int64)
+        for a, b in zip(y_te, pred, strict=True):
+            conf[int(a), int(b)] += 1
+        per_state = {STATE_NAMES[s]: float(np.mean(pred[y_te == s] == s)) for s in np.unique(y_te)}
+        leaky = _make(m, seed).fit(X_all[s_tr], y_all[s_tr])
+        csr_sample = float(np.mean(leaky.predict(X_all[s_te]) == y_all[s_te]))
+        out["methods"][m] = {
+            "csr_episode": float(np.mean(pred == y_te)),
+            "csr_sample": csr_sample,
+            "csr_per_state": per_state,
+            "fit_s": fit_s,
+            "predict_us": _per_step_us(model, X_te),
+            "confusion": conf.tolist(),
+        }
+    return out
+
+
+def _confusion_png(path: Path, conf: np.ndarray, title: str) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    rows = conf.sum(axis=1, keepdims=True)
+    frac = np.divide(conf, rows, out=np.zeros(conf.shape), where=rows > 0)
+    fig, ax = plt.subplots(figsize=(6.4, 5.4))
+    im = ax.imshow(frac, vmin=0.0, vmax=1.0, cmap="Blues")
+    n = conf.shape[0]
+    ax.set_xticks(range(n), STATE_NAMES, rotation=30, ha="right")
+    ax.set_yticks(range(n), STATE_NAMES)
+    ax.set_xlabel("predicted state")
+    ax.set_ylabel("true state")
+    for i in range(n):
+        for j in range(n):
+            if conf[i, j]:
+                ax.text(
+                    j,
+                    i,
+                    f"{conf[i, j]}",
+                    ha="center",
+                    va="center",
+                    color="white" if frac[i, j] > 0.5 else "black",
+                    fontsize=9,
+                )
+    ax.set_title(title, fontsize=10)
+    fig.colorbar(im, ax=ax, fraction=0.046, pad=0.04, label="fraction of the true state")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def write_tables(out: Path, summary: dict[str, Any]) -> None:
+    lines = [
+        "| set | monitor | CSR, held-out episodes | CSR, split by sample (leaks) "
+        "| training time [s] | per-step prediction [µs] | seed 000: CSR [%] / training [s] |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    rows = []
+    for s, e in summary.items():
+        if s.startswith("_"):
+            continue
+        for m, r in e["methods"].items():
+            paper = PAPER_ROW[m]
+            pc, pt = PAPER[paper]
+            lines.append(
+                f"| {s} | {LABELS[m]} | {100 * r['csr_episode']:.1f} % | "
+                f"{100 * r['csr_sample']:.1f} % | {r['fit_s']:.2f} | {r['predict_us']:.0f} | "
+                f"{paper}: {pc} / {pt} |"
+            )
+            rows.append({"set": s, "method": m, **{k: v for k, v in r.items() if k != "confusion"}})
+    text = "\n".join(lines) + "\n"
+    (out / "monitoring.md").write_text(text, encoding="utf-8")
+    keys = ["set", "method", "csr_episode", "csr_sample", "fit_s", "predict_us"]
+    with (out / "monitoring.csv").open("w", newline="", encoding="utf-8") as fh:
+        w = csv.DictWriter(fh, fieldnames=keys, extrasaction="ignore")
+        w.writeheader()
+        for r in rows:
+            w.writerow(r)
+
+
+def add_arguments(p: argparse.ArgumentParser) -> None:
+    add_sets_argument(p, default=["Q1", "Q2", "Q3"], what="all in the one --out")
+    p.add_argument("--episodes", type=int, default=20, help="episodes per set (default 20)")
+    p.add_argument("--out", required=True, help="output folder (resumable)")
+    p.add_argument("--seed", type=int, default=3000, help="first episode seed (default 3000)")
+    p.add_argument(
+        "--every", type=int, default=5, help="record every n-th 2 ms step (default 5: 100 Hz)"
+    )
+    p.add_argument(
+        "--test-fraction",
+        type=float,
+        default=0.3,
+        help="fraction of the episodes held out for testing (default 0.3)",
+    )
+    p.add_argument(
+        "--train-per-state",
+        type=int,
+        default=2000,
+        help="training samples per state, at most (default 2000)",
+    )
+    p.add_argument(
+        "--test-per-state",
+        type=int,
+        default=250,
+        help="test samples per state, at most (seed 000's protocol: 250)",
+    )
+    p.add_argument(
+        "--processes", type=int, default=None, help="worker processes (default: all cores)"
+    )
+    add_force_new_argument(p)
+    add_scheduler_argument(p)
+
+
+def run(args: argparse.Namespace) -> int:
+    from multipih._validate import check_int_min, check_seed
+    from multipih.geometry import load_set
+
+    check_int_min("--episodes", args.episodes, 2)
+    check_seed("--seed", args.seed)
+    check_int_min("--every", args.every, 1)
+    check_int_min("--train-per-state", args.train_per_state, 10)
+    check_int_min("--test-per-state", args.test_per_state, 1)
+    if not (isinstance(args.test_fraction, float) and 0.0 < args.test_fraction < 1.0):
+        from multipih.exceptions import ConfigError
+
+        raise ConfigError(
+            f"--test-fraction: expected a value in (0, 1), got {args.test_fraction!r}"
+        )
+    if args.processes is not None:
+        check_int_min("--processes", args.processes, 1)
+    args.sets = check_sets("--sets", args.sets)
+    for s in args.sets:
+        load_set(s)
+    out = Path(args.out)
+    specs = [
+        {
+            "id": f"{s}_{i:03d}",
+            "set": s,
+            "seed": args.seed + i,
+            "every": args.every,
+            "out": str(out),
+        }
+        for i in range(args.episodes)
+        for s in args.sets
+    ]
+    t0 = time.perf_counter()
+    rows = run_trials(
+        episode_trial,
+        specs,
+        out,
+        processes=args.processes,
+        scheduler=check_scheduler("--scheduler", getattr(args, "scheduler", None)),
+        label=f"monitoring episodes ({len(args.sets)} sets × {args.episodes})",
+        settings={"experiment": "monitoring", "seed": args.seed, "every": args.every},
+        force_new=getattr(args, "force_new", False),
+    )
+    t_rec = time.perf_counter() - t0
+    summary: dict[str, Any] = {}
+    for s in args.sets:
+        eps = [
+            LabelledEpisode.load(r["path"])
+            for r in rows
+            if r.get("set") == s and "error" not in r and r.get("samples", 0) > 0
+        ]
+        if len(eps) < 2:
+            summary[s] = {"error": f"{len(eps)} usable episodes"}
+            continue
+        summary[s] = evaluate_set(
+            eps,
+            test_fraction=args.test_fraction,
+            train_per_state=args.train_per_state,
+            test_per_state=args.test_per_state,
+            seed=args.seed,
+        )
+        conf = np.asarray(summary[s]["methods"]["gmm_joint"]["confusion"])
+        _confusion_png(
+            out / f"confusion_{s}.png",
+            conf,
+            f"{s}: joint EM-GMM on {len(summary[s]['test_episodes'])} held-out episodes",
+        )
+    summary["_run"] = {
+        "revision": git_revision(),
+        "episodes": args.episodes,
+        "seed": args.seed,
+        "every": args.every,
+        "test_fraction": args.test_fraction,
+        "train_per_state": args.train_per_state,
+        "test_per_state": args.test_per_state,
+        "record_wall_s_this_call": t_rec,
+        "wall_s_this_call": time.perf_counter() - t0,
+        "trial_wall_s_sum": float(sum(float(r.get("wall_s", 0.0)) for r in rows)),
+    }
+    (out / "summary.json").write_text(
+        json.dumps(_json_safe(summary), indent=1, sort_keys=True, allow_nan=False),
+        encoding="utf-8",
+    )
+    write_tables(out, {k: v for k, v in summary.items() if "methods" in v})
+    files: list[Path | str] = list(existing(out, OUTPUTS))
+    files += [
+        out / f"confusion_{s}.png" for s in args.sets if (out / f"confusion_{s}.png").exists()
+    ]
+    print_report([out / "monitoring.md"], files)
+    return 0
+
+
+def _json_safe(o: Any) -> Any:
+    """Non-finite floats as null (valid JSON), numpy scalars as Python values."""
+    if isinstance(o, dict):
+        return {str(k): _json_safe(v) for k, v in o.items()}
+    if isinstance(o, (list, tuple)):
+        return [_json_safe(v) for v in o]
+    if isinstance(o, np.generic):
+        o = o.item()
+    if isinstance(o, float) and not math.isfinite(o):
+        return None
+    return o
