@@ -210,3 +210,12 @@ def test_labelled_episode_round_trip_and_damage(tmp_path: Path) -> None:
     (tmp_path / "bad.npz").write_bytes(b"\x00" * 10)
     with pytest.raises(DataFormatError, match=r"bad\.npz: damaged or not a monitoring episode"):
         LabelledEpisode.load(tmp_path / "bad.npz")
+
+
+@pytest.mark.parametrize("variant", ["joint", "per_signal"])
+def test_stacked_scoring_equals_one_mixture_at_a_time(variant: str) -> None:
+    X, y = _blobs(200)
+    mon = GMMMonitor(variant, k_range=range(1, 4)).fit(X, y)
+    np.testing.assert_allclose(
+        mon.log_likelihood(X[:50]), mon.log_likelihood_reference(X[:50]), rtol=1e-9, atol=1e-8
+    )

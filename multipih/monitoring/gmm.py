@@ -88,6 +88,53 @@ class _Fitted:
         return states[np.argmax(self.log_likelihood(X), axis=1)]
 
 
+class _Stacked:
+    """Many Gaussian mixtures evaluated at once: every component of every mixture stacked, one
+    batched triangular product per call (the in-loop cost of a monitor is a few numpy calls,
+    not one per mixture)."""
+
+    def __init__(self, models: list[GaussianMixtureModel], dims: list[np.ndarray]) -> None:
+        # dims[i]: which signals (columns) mixture i reads
+        mus, precs, lognorm, owner, cols = [], [], [], [], []
+        d = max(len(c) for c in dims)
+        for i, (m, c) in enumerate(zip(models, dims, strict=True)):
+            k_dim = len(c)
+            for k in range(m.n_components):
+                L = np.linalg.cholesky(m.covariances[k])
+                P = np.zeros((d, d))
+                P[:k_dim, :k_dim] = np.linalg.inv(L).T  # (x − μ) @ P: the whitened residual
+                mu = np.zeros(d)
+                mu[:k_dim] = m.means[k]
+                idx = np.zeros(d, dtype=np.int64)
+                idx[:k_dim] = c
+                mus.append(mu)
+                precs.append(P)
+                lognorm.append(
+                    float(np.log(m.weights[k]))
+                    - 0.5 * k_dim * np.log(2.0 * np.pi)
+                    - float(np.log(np.diag(L)).sum())
+                )
+                owner.append(i)
+                cols.append(idx)
+        self.mu = np.asarray(mus)
+        self.P = np.asarray(precs)
+        self.lognorm = np.asarray(lognorm)
+        self.owner = np.asarray(owner)
+        self.cols = np.asarray(cols)
+        self.n = len(models)
+        # components are grouped by mixture, in order: the start of each group
+        self.starts = np.flatnonzero(np.r_[True, np.diff(self.owner) != 0])
+
+    def log_pdf(self, Z: np.ndarray) -> np.ndarray:
+        """log p(z) under every mixture, shape (N, n_mixtures)."""
+        R = Z[:, self.cols] - self.mu[None]  # (N, M, d)
+        W = np.einsum("nmd,mde->nme", R, self.P)
+        lp = self.lognorm[None] - 0.5 * np.einsum("nme,nme->nm", W, W)  # (N, M)
+        top = np.maximum.reduceat(lp, self.starts, axis=1)
+        ex = np.exp(lp - np.repeat(top, np.diff(np.r_[self.starts, lp.shape[1]]), axis=1))
+        return top + np.log(np.add.reduceat(ex, self.starts, axis=1))
+
+
 class GMMMonitor(_Fitted):
     """EM-GMM contact-state monitor (see the module docstring).
 
@@ -151,10 +198,29 @@ class GMMMonitor(_Fitted):
                 models.append(row)
         self.states_ = states
         self.models_ = models
+        self._stack()
         return self
+
+    def _stack(self) -> None:
+        flat = [m for row in self.models_ for m in row]
+        n_sig = int(self.mean_.shape[0])
+        if self.variant == "joint":
+            dims = [np.arange(n_sig)] * len(flat)
+        else:
+            dims = [np.array([j]) for _ in self.models_ for j in range(n_sig)]
+        self._stacked = _Stacked(flat, dims)
 
     def log_likelihood(self, X: Any) -> np.ndarray:
         """log p(x | state) per sample and fitted state, shape (N, n_states)."""
+        Z = self._standardise(X)
+        lp = self._stacked.log_pdf(Z)  # (N, mixtures)
+        if self.variant == "joint":
+            return lp
+        n_sig = int(self.mean_.shape[0])
+        return lp.reshape(Z.shape[0], len(self.models_), n_sig).sum(axis=2)
+
+    def log_likelihood_reference(self, X: Any) -> np.ndarray:
+        """The same as :meth:`log_likelihood`, one mixture at a time (for tests)."""
         Z = self._standardise(X)
         out = np.empty((Z.shape[0], len(self.models_)))
         for i, row in enumerate(self.models_):
@@ -207,6 +273,7 @@ class GMMMonitor(_Fitted):
             ]
         except KeyError as exc:
             raise DataFormatError(f"{path}: missing array {exc}") from None
+        mon._stack()
         return mon
 
 
