@@ -13,7 +13,10 @@ how much the autocorrelation of neighbouring samples flatters a classifier. Trai
 ``--train-per-state`` samples per state (spread over the training episodes). Writes
 ``monitoring.md`` / ``monitoring.csv`` (the classification success rate, CSR, and the training
 time beside seed 000's Tables 1–4), ``confusion_<set>.png`` (the joint EM-GMM's confusion matrix
-on the held-out episodes), ``summary.json``.
+on the held-out episodes), ``summary.json``. On the same split, seed 003's recogniser
+(:mod:`multipih.monitoring.hmm`: windowed DFT of the wrench, LBG codebooks of 64–512 words,
+one 5-state discrete HMM per state, evenly distributed or left-to-right) classifies sequences of
+``--hmm-seq`` windows; its table is ``monitoring_hmm.md``.
 """
 
 from __future__ import annotations
@@ -69,7 +72,14 @@ LABELS = {
 }
 PAPER_ROW = {"gmm_joint": "EM-GMM", "gmm_per_signal": "EM-GMM", "fuzzy": "CFC", "sgb": "SGB"}
 _STAGES = {"stage1": 0, "stage2": 1, "stage3": 2}
-OUTPUTS = ("results.jsonl", "settings.json", "summary.json", "monitoring.md", "monitoring.csv")
+OUTPUTS = (
+    "results.jsonl",
+    "settings.json",
+    "summary.json",
+    "monitoring.md",
+    "monitoring_hmm.md",
+    "monitoring.csv",
+)
 
 
 def record_episode(
@@ -214,6 +224,71 @@ def evaluate_set(
     return out
 
 
+def evaluate_hmm(
+    episodes: list[LabelledEpisode],
+    *,
+    test_fraction: float,
+    seed: int,
+    sizes: tuple[int, ...] = (64, 128, 256, 512),
+    window: int = 32,
+    hop: int = 8,
+    n_freq: int = 8,
+    seq_len: int = 10,
+) -> dict[str, Any]:
+    """Seed 003's recogniser on the same episode split as :func:`evaluate_set`: CSR over the
+    test episodes' sequences, per codebook size and initialisation."""
+    from multipih.monitoring.hmm import (
+        HMMRecogniser,
+        LBGCodebook,
+        dft_features,
+        state_sequences,
+        window_labels,
+    )
+
+    tr_idx, te_idx = split_by_episode(len(episodes), test_fraction, seed)
+    feats = []
+    for e in episodes:
+        F, ends = dft_features(e.X[:, :6], window=window, hop=hop, n_freq=n_freq)
+        feats.append((F, window_labels(e.y, ends, window) if len(ends) else ends))
+    F_tr = np.concatenate([feats[i][0][feats[i][1] >= 0] for i in tr_idx])
+    out: dict[str, Any] = {"window": window, "hop": hop, "n_freq": n_freq, "seq_len": seq_len}
+    for size in sizes:
+        if F_tr.shape[0] < size:
+            out[str(size)] = {"error": f"{F_tr.shape[0]} training windows < {size} codewords"}
+            continue
+        t0 = time.perf_counter()
+        cb = LBGCodebook(size, seed=seed).fit(F_tr)
+        t_cb = time.perf_counter() - t0
+        train: dict[int, list[np.ndarray]] = {}
+        for i in tr_idx:
+            seqs, labels = state_sequences(feats[i][1], cb.encode(feats[i][0]), seq_len)
+            for q, lab in zip(seqs, labels, strict=True):
+                train.setdefault(int(lab), []).append(q)
+        test_q: list[np.ndarray] = []
+        test_y: list[int] = []
+        for i in te_idx:
+            seqs, labels = state_sequences(feats[i][1], cb.encode(feats[i][0]), seq_len)
+            test_q += seqs
+            test_y += [int(v) for v in labels]
+        res: dict[str, Any] = {"codebook_s": t_cb}
+        for init in ("ed", "lr"):
+            t0 = time.perf_counter()
+            rec = HMMRecogniser(size, init=init, seed=seed).fit(train)
+            fit_s = time.perf_counter() - t0
+            pred = rec.predict(test_q) if test_q else np.zeros(0)
+            yt = np.asarray(test_y)
+            res[init] = {
+                "csr": float(np.mean(pred == yt)) if test_q else float("nan"),
+                "fit_s": fit_s,
+                "test_sequences": len(test_q),
+                "csr_per_state": {
+                    STATE_NAMES[s]: float(np.mean(pred[yt == s] == s)) for s in np.unique(yt)
+                },
+            }
+        out[str(size)] = res
+    return out
+
+
 def _confusion_png(path: Path, conf: np.ndarray, title: str) -> None:
     import matplotlib
 
@@ -269,6 +344,28 @@ def write_tables(out: Path, summary: dict[str, Any]) -> None:
             rows.append({"set": s, "method": m, **{k: v for k, v in r.items() if k != "confusion"}})
     text = "\n".join(lines) + "\n"
     (out / "monitoring.md").write_text(text, encoding="utf-8")
+    hl = [
+        "| set | codebook | ED-HMM CSR | LR-HMM CSR | test sequences | training (codebook + "
+        "ED / LR) [s] |",
+        "|---|---|---|---|---|---|",
+    ]
+    for s, e in summary.items():
+        for size, r in sorted(
+            ((k, v) for k, v in e.get("hmm", {}).items() if k.isdigit()), key=lambda kv: int(kv[0])
+        ):
+            if "error" in r:
+                hl.append(f"| {s} | {size} | — | — | — | {r['error']} |")
+                continue
+            hl.append(
+                f"| {s} | {size} | {100 * r['ed']['csr']:.1f} % | {100 * r['lr']['csr']:.1f} % | "
+                f"{r['ed']['test_sequences']} | {r['codebook_s']:.1f} + {r['ed']['fit_s']:.1f} / "
+                f"{r['lr']['fit_s']:.1f} |"
+            )
+    hl.append(
+        "\nSeed 003 (Table 2, edge contacts, five-state HMMs): 73.3–83.3 % over codebooks 64–512 "
+        "and training batches 10–30."
+    )
+    (out / "monitoring_hmm.md").write_text("\n".join(hl) + "\n", encoding="utf-8")
     keys = ["set", "method", "csr_episode", "csr_sample", "fit_s", "predict_us"]
     with (out / "monitoring.csv").open("w", newline="", encoding="utf-8") as fh:
         w = csv.DictWriter(fh, fieldnames=keys, extrasaction="ignore")
@@ -304,6 +401,12 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
         help="test samples per state, at most (seed 000's protocol: 250)",
     )
     p.add_argument(
+        "--hmm-seq",
+        type=int,
+        default=10,
+        help="windows per sequence the HMM recogniser classifies (default 10: 0.8 s)",
+    )
+    p.add_argument(
         "--processes", type=int, default=None, help="worker processes (default: all cores)"
     )
     add_force_new_argument(p)
@@ -319,6 +422,7 @@ def run(args: argparse.Namespace) -> int:
     check_int_min("--every", args.every, 1)
     check_int_min("--train-per-state", args.train_per_state, 10)
     check_int_min("--test-per-state", args.test_per_state, 1)
+    check_int_min("--hmm-seq", args.hmm_seq, 1)
     if not (isinstance(args.test_fraction, float) and 0.0 < args.test_fraction < 1.0):
         from multipih.exceptions import ConfigError
 
@@ -371,6 +475,9 @@ def run(args: argparse.Namespace) -> int:
             test_per_state=args.test_per_state,
             seed=args.seed,
         )
+        summary[s]["hmm"] = evaluate_hmm(
+            eps, test_fraction=args.test_fraction, seed=args.seed, seq_len=args.hmm_seq
+        )
         conf = np.asarray(summary[s]["methods"]["gmm_joint"]["confusion"])
         _confusion_png(
             out / f"confusion_{s}.png",
@@ -398,7 +505,7 @@ def run(args: argparse.Namespace) -> int:
     files += [
         out / f"confusion_{s}.png" for s in args.sets if (out / f"confusion_{s}.png").exists()
     ]
-    print_report([out / "monitoring.md"], files)
+    print_report([out / "monitoring.md", out / "monitoring_hmm.md"], files)
     return 0
 
 
