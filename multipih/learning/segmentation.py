@@ -89,7 +89,7 @@ class GMMHMMSegmenter:
     def _check(self, demos: Sequence[Any], name: str = "demos") -> list[np.ndarray]:
         if isinstance(demos, np.ndarray) or not len(demos):
             raise ConfigError(f"{name}: expected a non-empty list of (T, D) arrays")
-        out = []
+        out: list[np.ndarray] = []
         for i, d in enumerate(demos):
             A = np.asarray(d, dtype=float)
             if A.ndim != 2 or A.shape[0] < 2:
