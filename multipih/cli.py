@@ -16,7 +16,7 @@ from collections.abc import Sequence
 from multipih import __version__
 from multipih.exceptions import MultipihError
 
-EXPERIMENTS = ("estimation", "stage1", "table3", "pipeline", "monitoring")
+EXPERIMENTS = ("estimation", "stage1", "table3", "pipeline", "monitoring", "segmentation")
 COMMANDS = ("demo", "view")  # modules multipih.<name>_cli with add_arguments / run, if present
 
 

@@ -66,3 +66,14 @@ def test_bad_input_is_a_clear_error() -> None:
         GMMHMMSegmenter().fit([bad])
     with pytest.raises(ConfigError, match="cutoff_hz"):
         GMMHMMSegmenter(rate_hz=10.0, cutoff_hz=6.0)
+
+
+def test_true_modes_of_a_demonstration() -> None:
+
+    from multipih.experiment.segmentation import _composition, true_modes
+
+    depth = np.array([-1e-3, 1e-3, 5e-3, 0.0395, 0.03995])
+    tilt = np.radians([8.0, 5.0, 0.5, 0.2, 0.1])
+    assert true_modes(depth, tilt, 0.04).tolist() == [0, 1, 2, 2, 3]
+    comp = _composition(np.array([4, 4, 1, 1, 1, 7, 7, 7, 7, 7]), np.array([0] * 5 + [2] * 5))
+    assert comp == {"above": [4, 1], "aligned": [7]}
