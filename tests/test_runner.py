@@ -60,3 +60,23 @@ def test_trial_ids_must_be_unique(tmp_path: Path) -> None:
     specs[1]["id"] = "t0"
     with pytest.raises(ConfigError, match="trial ids must be unique"):
         run_trials(_trial, specs, tmp_path / "out")
+
+
+def test_progress_redraws_between_trials_on_a_terminal(monkeypatch) -> None:
+    """The elapsed time moves while a long trial runs (the pool loop ticks once a second)."""
+    import io
+
+    from multipih.experiment import runner
+
+    class Tty(io.StringIO):
+        def isatty(self) -> bool:
+            return True
+
+    err = Tty()
+    monkeypatch.setattr(runner.sys, "stderr", err)
+    prog = runner._Progress(4, 1, "x")
+    before = err.getvalue().count("\r")
+    prog.tick()
+    assert err.getvalue().count("\r") == before + 1 and "1/4 (1 resumed)" in err.getvalue()
+    assert "eta      ?" in err.getvalue()  # no estimate before a trial of this call finished
+    prog.close()

@@ -241,6 +241,10 @@ def _call(fn: TrialFn, spec: dict[str, Any]) -> dict[str, Any]:
 
 
 class _Progress:
+    """A one-line progress display on a terminal (quiet otherwise), redrawn when a trial
+    finishes and, while the pool runs, once a second in between (the elapsed time keeps moving
+    during long trials; from the main thread: no thread beside a forking pool)."""
+
     def __init__(self, total: int, done: int, label: str) -> None:
         self.total, self.done, self.label = total, done, label
         self.tty = sys.stderr.isatty()
@@ -248,9 +252,16 @@ class _Progress:
         self.start = done
         self._show()
 
+    def tick(self) -> None:
+        """Redraw (the elapsed time) without a finished trial."""
+        self._show()
+
     def _show(self) -> None:
         if not self.tty:
             return
+        self._draw()
+
+    def _draw(self) -> None:
         el = time.perf_counter() - self.t0
         n = self.done - self.start
         # no estimate before a trial of this call has finished (resumed trials cost nothing)
@@ -341,9 +352,16 @@ def run_trials(
                 max_workers=n_proc, mp_context=ctx, initializer=one_thread_per_worker
             ) as pool:
                 futs = [pool.submit(_call, fn, s) for s in todo]
+                pending = set(futs)
                 try:
-                    for fut in cf.as_completed(futs):
-                        write(fut.result())
+                    while pending:
+                        finished, pending = cf.wait(
+                            pending, timeout=1.0, return_when=cf.FIRST_COMPLETED
+                        )
+                        for fut in finished:
+                            write(fut.result())
+                        if not finished:
+                            prog.tick()
                 except KeyboardInterrupt:
                     for f in futs:
                         f.cancel()
