@@ -169,9 +169,15 @@ class GMMHMMSegmenter:
         hmm.transmat_ = np.full((k, k), 1.0 / k)
         hmm.means_ = gm.means_
         hmm.covars_ = gm.covariances_ + self.reg_covar * np.eye(Y.shape[1])[None]
+        import logging
+
+        # hmmlearn logs a drop of the likelihood between iterations ("not converging") at
+        # WARNING; with the GMM's start on a few thousand samples it is a rounding-level drop
+        logging.getLogger("hmmlearn").setLevel(logging.ERROR)
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
             hmm.fit(Y, lengths=[d.shape[0] for d in ds])
+        self.converged_ = bool(hmm.monitor_.converged)
         self.gmm_ = gm
         self.hmm_ = hmm
         return self

@@ -172,8 +172,11 @@ class HMMRecogniser:
 
     def fit(self, sequences: dict[int, list[np.ndarray]]) -> HMMRecogniser:
         """Train one HMM per state from that state's symbol sequences."""
+        import logging
+
         from hmmlearn.hmm import CategoricalHMM
 
+        logging.getLogger("hmmlearn").setLevel(logging.ERROR)  # its "not converging" chatter
         if not sequences:
             raise ConfigError("sequences: expected at least one state's sequences, got none")
         rng = np.random.default_rng(self.seed)
