@@ -145,15 +145,17 @@ def _segments_png(
     fig, axes = plt.subplots(
         3, 1, figsize=(8.0, 5.2), sharex=True, gridspec_kw={"height_ratios": [0.6, 0.6, 3.0]}
     )
-    cmap = plt.get_cmap("tab10")
-    for ax, lab, name in ((axes[0], decoded, "decoded"), (axes[1], modes, "true mode")):
-        # tab10: 0 blue, 1 orange, 2 green, 3 red (the true modes' colours)
+    # decoded: up to 20 states in 20 colours; true modes: tab10's blue, orange, green, red
+    for ax, lab, name, cmap, top in (
+        (axes[0], decoded, "decoded", plt.get_cmap("tab20"), 19),
+        (axes[1], modes, "true mode", plt.get_cmap("tab10"), 9),
+    ):
         ax.imshow(
             lab[None, :],
             aspect="auto",
             cmap=cmap,
             vmin=0,
-            vmax=9,
+            vmax=top,
             extent=(t[0], t[-1], 0, 1),
             interpolation="nearest",
         )
