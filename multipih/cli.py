@@ -9,12 +9,12 @@ from __future__ import annotations
 
 import argparse
 import importlib
-import json
 import sys
 from collections.abc import Sequence
 
 from multipih import __version__
 from multipih.exceptions import MultipihError
+from multipih.experiment.options import json_text
 
 EXPERIMENTS = ("estimation", "stage1", "table3", "pipeline", "monitoring", "segmentation")
 COMMANDS = ("demo", "view")  # modules multipih.<name>_cli with add_arguments / run, if present
@@ -27,7 +27,7 @@ def _validate_sim(args: argparse.Namespace) -> int:
     peg_set = load_set(args.set)
     report = validate(peg_set, drive=args.drive, n_segments=args.segments)
     print(report.table())
-    print(json.dumps(report.figures, sort_keys=True))
+    print(json_text(report.figures, sort_keys=True))
     return 0 if report.passed else 1
 
 

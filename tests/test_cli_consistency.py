@@ -357,3 +357,16 @@ def test_demo_prints_json_only_with_the_json_flag(
     assert result["stage_times_s"] == {"stage1": 1.0, "stage2": None, "stage3": None}
     assert result["theta_est_deg"] is None and np.isclose(result["theta_true_deg"], 40.0)
     assert result["declared_inserted"] is False and result["full_depth_t_s"] is None
+
+
+def test_json_outputs_are_valid_json_without_nan_tokens() -> None:
+    """NaN and infinities become null (the issue: 'Valid JSON everywhere')."""
+    import math
+
+    from multipih.experiment.options import json_safe, json_text
+
+    obj = {"a": float("nan"), "b": [1.0, float("inf"), np.float64(2.5)], "c": (np.int64(3),)}
+    text = json_text(obj, sort_keys=True)
+    assert "NaN" not in text and "Infinity" not in text
+    assert json.loads(text) == {"a": None, "b": [1.0, None, 2.5], "c": [3]}
+    assert json_safe({"x": np.array([1.0, math.nan])}) == {"x": [1.0, None]}

@@ -62,6 +62,7 @@ from multipih.estimation.friction import MIN_FRICTION_SAMPLES
 from multipih.exceptions import ConfigError, EstimationError
 from multipih.experiment.options import (
     add_sets_argument,
+    json_text,
     run_sets,
     set_folders,
     sets_of,
@@ -580,7 +581,7 @@ def write_outputs(
     out: Path, set_label: str, summary: dict[str, Any], rows: list[dict[str, Any]]
 ) -> None:
     out.mkdir(parents=True, exist_ok=True)
-    (out / "summary.json").write_text(json.dumps(summary, indent=2, sort_keys=True) + "\n")
+    (out / "summary.json").write_text(json_text(summary, indent=2, sort_keys=True) + "\n")
     if rows:
         with (out / "trials.csv").open("w", newline="") as fh:
             wr = csv.DictWriter(fh, fieldnames=list(rows[0]))
@@ -747,7 +748,7 @@ def run(args: argparse.Namespace) -> int:
     for set_name, _ in folders:
         _theta_range(args, load_set(set_name))
     out = run_sets(args, folders, _run_set, OUTPUTS, "table.md")
-    print(json.dumps(out, indent=2))
+    print(json_text(out, indent=2))
     return 0
 
 

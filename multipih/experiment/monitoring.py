@@ -23,8 +23,6 @@ from __future__ import annotations
 
 import argparse
 import csv
-import json
-import math
 import time
 from pathlib import Path
 from typing import Any
@@ -32,7 +30,13 @@ from typing import Any
 import numpy as np
 
 from multipih.experiment.episode import git_revision
-from multipih.experiment.options import add_sets_argument, check_sets, existing, print_report
+from multipih.experiment.options import (
+    add_sets_argument,
+    check_sets,
+    existing,
+    json_text,
+    print_report,
+)
 from multipih.experiment.runner import (
     add_force_new_argument,
     add_scheduler_argument,
@@ -398,7 +402,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
         "--test-per-state",
         type=int,
         default=250,
-        help="test samples per state, at most (seed 000's protocol: 250)",
+        help="test samples per state, at most (default 250: seed 000's protocol)",
     )
     p.add_argument(
         "--hmm-seq",
@@ -497,7 +501,7 @@ def run(args: argparse.Namespace) -> int:
         "trial_wall_s_sum": float(sum(float(r.get("wall_s", 0.0)) for r in rows)),
     }
     (out / "summary.json").write_text(
-        json.dumps(_json_safe(summary), indent=1, sort_keys=True, allow_nan=False),
+        json_text(summary, indent=1, sort_keys=True),
         encoding="utf-8",
     )
     write_tables(out, {k: v for k, v in summary.items() if "methods" in v})
@@ -507,16 +511,3 @@ def run(args: argparse.Namespace) -> int:
     ]
     print_report([out / "monitoring.md", out / "monitoring_hmm.md"], files)
     return 0
-
-
-def _json_safe(o: Any) -> Any:
-    """Non-finite floats as null (valid JSON), numpy scalars as Python values."""
-    if isinstance(o, dict):
-        return {str(k): _json_safe(v) for k, v in o.items()}
-    if isinstance(o, (list, tuple)):
-        return [_json_safe(v) for v in o]
-    if isinstance(o, np.generic):
-        o = o.item()
-    if isinstance(o, float) and not math.isfinite(o):
-        return None
-    return o

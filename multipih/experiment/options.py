@@ -175,3 +175,32 @@ def run_sets(
         files += existing(folder, names)
     print_report([folder / table_name for _, folder in folders], files)
     return next(iter(headline.values())) if len(headline) == 1 else headline
+
+
+def json_safe(o: Any) -> Any:
+    """``o`` as plain JSON values: NaN and infinities as null (valid JSON, RFC 8259), numpy
+    scalars and arrays as Python numbers and lists, tuples as lists."""
+    import math
+
+    import numpy as np
+
+    if isinstance(o, dict):
+        return {str(k): json_safe(v) for k, v in o.items()}
+    if isinstance(o, (list, tuple)):
+        return [json_safe(v) for v in o]
+    if isinstance(o, np.ndarray):
+        return [json_safe(v) for v in o.tolist()]
+    if isinstance(o, np.generic):
+        o = o.item()
+    if isinstance(o, float) and not math.isfinite(o):
+        return None
+    if isinstance(o, Path):
+        return str(o)
+    return o
+
+
+def json_text(o: Any, **kw: Any) -> str:
+    """``json.dumps`` of :func:`json_safe` (``allow_nan=False``: a NaN left over is a bug)."""
+    import json
+
+    return json.dumps(json_safe(o), allow_nan=False, **kw)

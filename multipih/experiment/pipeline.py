@@ -16,7 +16,6 @@ from __future__ import annotations
 
 import argparse
 import csv
-import json
 import math
 import time
 from collections.abc import Callable
@@ -27,7 +26,13 @@ from typing import Any
 import numpy as np
 
 from multipih.experiment.episode import Episode, EpisodeRecorder, git_revision
-from multipih.experiment.options import add_sets_argument, check_sets, existing, print_report
+from multipih.experiment.options import (
+    add_sets_argument,
+    check_sets,
+    existing,
+    json_text,
+    print_report,
+)
 from multipih.experiment.runner import (
     add_force_new_argument,
     add_scheduler_argument,
@@ -371,7 +376,7 @@ def run(args: argparse.Namespace) -> int:
     if n_ep:
         files.append(f"{out / 'episodes'}/ ({n_ep} episode files)")
     print_report([out / "pipeline.md"], files)
-    print(json.dumps(summary, sort_keys=True))
+    print(json_text(summary, sort_keys=True))
     return 0
 
 
@@ -460,7 +465,7 @@ def _max(values: list[Any]) -> float:
 def write_tables(out: Path, rows: list[dict[str, Any]], summary: dict[str, Any]) -> None:
     out.mkdir(parents=True, exist_ok=True)
     (out / "summary.json").write_text(
-        json.dumps(summary, indent=1, sort_keys=True), encoding="utf-8"
+        json_text(summary, indent=1, sort_keys=True), encoding="utf-8"
     )
     keys = sorted({k for r in rows for k in r if k != "traceback"})
     with (out / "pipeline.csv").open("w", newline="", encoding="utf-8") as fh:

@@ -27,7 +27,6 @@ decoded states above the true modes) and ``summary.json``.
 from __future__ import annotations
 
 import argparse
-import json
 import math
 import time
 from pathlib import Path
@@ -36,7 +35,13 @@ from typing import Any
 import numpy as np
 
 from multipih.experiment.episode import git_revision
-from multipih.experiment.options import add_sets_argument, check_sets, existing, print_report
+from multipih.experiment.options import (
+    add_sets_argument,
+    check_sets,
+    existing,
+    json_text,
+    print_report,
+)
 
 MODES = ("above", "tilted", "aligned", "seated")
 OPERATORS = ("teacher", "learner")
@@ -263,7 +268,7 @@ def run(args: argparse.Namespace) -> int:
         "wall_s": time.perf_counter() - t0,
     }
     (out / "summary.json").write_text(
-        json.dumps(summary, indent=1, sort_keys=True, default=float), encoding="utf-8"
+        json_text(summary, indent=1, sort_keys=True), encoding="utf-8"
     )
     files: list[Path | str] = list(existing(out, OUTPUTS))
     for s in args.sets:

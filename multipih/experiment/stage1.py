@@ -47,6 +47,7 @@ from multipih.control.search import PATTERNS, SearchConfig
 from multipih.exceptions import ConfigError
 from multipih.experiment.options import (
     add_sets_argument,
+    json_text,
     run_sets,
     set_folders,
     sets_of,
@@ -528,7 +529,7 @@ def write_outputs(out: Path, results: list[dict[str, Any]], meta: dict[str, Any]
             wr.writerow(_csv_row(r))
     summary = summarise(results)
     summary.update(meta)
-    (out / "summary.json").write_text(json.dumps(summary, indent=2, sort_keys=True) + "\n")
+    (out / "summary.json").write_text(json_text(summary, indent=2, sort_keys=True) + "\n")
     lines = [
         f"# Stage 1 — {meta.get('set')} ({meta.get('drive')})",
         "",
@@ -727,7 +728,7 @@ def run(args: argparse.Namespace) -> int:
     for set_name, _ in folders:  # the set's tilt range against its plates (check_tilt_range)
         draw_specs(set_name, 1, args.seed, args.drive, spread, controller=controller)
     line = run_sets(args, folders, _run_set, OUTPUTS, "summary.md")
-    print(json.dumps(line, sort_keys=True))
+    print(json_text(line, sort_keys=True))
     return 0
 
 

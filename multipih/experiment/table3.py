@@ -23,7 +23,6 @@ from __future__ import annotations
 import argparse
 import csv
 import dataclasses
-import json
 import math
 import time
 from pathlib import Path
@@ -53,7 +52,13 @@ from multipih.experiment.demonstrations import (
     stage3_start,
     used_demos,
 )
-from multipih.experiment.options import add_sets_argument, check_sets, existing, print_report
+from multipih.experiment.options import (
+    add_sets_argument,
+    check_sets,
+    existing,
+    json_text,
+    print_report,
+)
 from multipih.experiment.runner import (
     add_force_new_argument,
     add_scheduler_argument,
@@ -677,7 +682,7 @@ def run(args: argparse.Namespace) -> int:
     _write_tables(out, rows, meta)
     wall = time.perf_counter() - t0
     summary = {"meta": meta, "learning": learned, "rows": rows, "wall_s": wall, "fit_wall_s": t_fit}
-    (out / "summary.json").write_text(json.dumps(summary, indent=2, default=str), encoding="utf-8")
+    (out / "summary.json").write_text(json_text(summary, indent=2, default=str), encoding="utf-8")
     files = existing(out, [*OUTPUTS, *(f.format(s) for s in args.sets for f in SET_OUTPUTS)])
     print_report([out / "table3.md"], files + [p for p in recorded if p.is_file()])
     print(f"wall time {wall:.0f} s (fit {t_fit:.0f} s)")
