@@ -73,3 +73,19 @@ def test_interrupted_pipeline_resumes_without_losing_or_repeating(tmp_path: Path
     assert lines[0] == first[0] and len(ids) == 2 and len(set(ids)) == 2
     summary = json.loads((out / "summary.json").read_text())
     assert summary["Q1"]["trials"] == 2
+
+
+def test_a_packaged_skill_is_refused_for_a_spec_that_only_shares_its_name() -> None:
+    """A user's part named "Q1" must not silently get Q1's learned GMM and μ*."""
+    from types import SimpleNamespace
+
+    from multipih.exceptions import ConfigError
+
+    q1 = load_set("Q1")
+    other = q1.replace(peg_length_mm=q1.peg_length_mm - 5.0)
+    with pytest.raises(ConfigError, match=r"set 'Q1': the packaged skill .* peg_length_mm"):
+        make_strategy(SimpleNamespace(peg_set=other))  # type: ignore[arg-type]
+    # the chamfer is the experiment's choice (--chamfer-mm): the same part
+    from multipih.experiment.pipeline import _check_skill_part
+
+    _check_skill_part(q1.replace(chamfer_mm=0.5))

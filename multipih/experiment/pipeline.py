@@ -79,6 +79,8 @@ def make_strategy(
     from dataclasses import replace
 
     skill = load_skill(sim.peg_set.name) if skill_available(sim.peg_set.name) else None
+    if skill is not None:
+        _check_skill_part(sim.peg_set)
     base = StrategyConfig()
     # the learned skill's Algorithm 1, with the strategy's entry press (the skill's config is
     # the paper's, without one: Table III starts from placed plates)
@@ -108,6 +110,41 @@ def make_strategy(
         S=skill.S if skill else None,
         prior=belief.stage1_prior(sim.peg_set),
     )
+
+
+#: the spec fields a packaged skill was learned for (the chamfer is the experiment's choice:
+#: ``--chamfer-mm``; names, material and description are text)
+_SKILL_FIELDS = (
+    "peg_diameter_mm",
+    "hole_diameter_mm",
+    "peg_length_mm",
+    "hole_depth_mm",
+    "layout_mm",
+    "peg_plate_radius_mm",
+    "peg_plate_thickness_mm",
+    "hole_plate_radius_mm",
+    "friction",
+    "density_kg_m3",
+    "hull_pair",
+)
+
+
+def _check_skill_part(peg_set: PegHoleSet) -> None:
+    """A packaged skill is found by the set's name: refuse it for a spec that only shares the
+    name with the packaged set (its GMM and μ* were learned on another part)."""
+    from multipih.exceptions import ConfigError
+
+    try:
+        packaged = load_set(peg_set.name)
+    except Exception:  # no packaged spec of that name: nothing to compare (a user's skill)
+        return
+    diff = [f for f in _SKILL_FIELDS if getattr(packaged, f) != getattr(peg_set, f)]
+    if diff:
+        raise ConfigError(
+            f"set {peg_set.name!r}: the packaged skill of that name was learned on the packaged "
+            f"{peg_set.name}, and this spec differs from it in {', '.join(diff)}; give the part "
+            "its own name (a new part has no skill yet: the strategy then runs method A)"
+        )
 
 
 def run_episode(
