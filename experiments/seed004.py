@@ -6,7 +6,7 @@ protocol's grasp errors (θ = θ₀ ± δ, out-of-plane ±2°; multipih.scenario
 specified to the scenario's tolerances. One ``multipih experiment pipeline`` run per set and
 scenario, in ``<out>/<set>/<scenario>/`` (resumable: rerun the same command to continue; a
 larger ``--trials`` extends a finished run), then ``<out>/table.md`` and ``table.csv`` beside
-SAC-SV's numbers (the paper's best method).
+SAC-SV's numbers (the paper's best method), and ``success_rate.png``.
 
     python experiments/seed004.py --sets Q1 Q2 Q3 --trials 40 [--trials-Q1 100] [--table-only]
 """
@@ -172,7 +172,42 @@ def write_table(root: Path, sets: list[str]) -> str:
     lines += ["", "Failures:", "", *(fails or ["- none"]), ""]
     text = "\n".join(lines)
     (root / "table.md").write_text(text, encoding="utf-8")
+    _plot(root / "success_rate.png", sets, by)
     return text
+
+
+def _plot(path: Path, sets: list[str], by: dict[tuple[str, str], dict]) -> None:
+    """Grouped bars: success rate per scenario, each set beside SAC-SV (seed 004)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    scns = list(SEED004_SCENARIOS)
+    groups = [*sets, "SAC-SV (seed 004)"]
+    width = 0.8 / len(groups)
+    fig, ax = plt.subplots(figsize=(9.0, 4.3))
+    for g, name in enumerate(groups):
+        vals = []
+        for k in scns:
+            if name in sets:
+                r = by.get((name, k))
+                vals.append(100.0 * r["success_rate"] if r else float("nan"))
+            else:
+                vals.append(float(SEED004_SAC_SV_SR[k]))
+        x = [i + (g - (len(groups) - 1) / 2) * width for i in range(len(scns))]
+        label = f"multipih, {name}" if name in sets else name
+        ax.bar(x, vals, width=width, label=label, color=None if name in sets else "0.6")
+    ax.set_xticks(range(len(scns)), [LABELS[k] for k in scns])
+    ax.set_ylabel("success rate [%]")
+    ax.set_ylim(0, 109)
+    ax.axhline(95, color="k", lw=0.6, ls="--")
+    ax.text(len(scns) - 0.5, 96, "95 %", ha="right", va="bottom", fontsize=8)
+    ax.legend(fontsize=8, ncol=len(groups), loc="upper center", bbox_to_anchor=(0.5, -0.09))
+    ax.set_title("Seed 004's scenarios: the whole strategy beside SAC-SV", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
 
 
 def build_parser() -> argparse.ArgumentParser:
