@@ -24,6 +24,7 @@ from pathlib import Path
 import numpy as np
 
 from multipih.exceptions import ConfigError, DataFormatError
+from multipih.monitoring._npz import load_arrays, save_arrays
 from multipih.monitoring.features import N_SIGNALS
 
 _FORMAT = "multipih-monitoring-episode"
@@ -51,50 +52,33 @@ class LabelledEpisode:
     success: bool
 
     def save(self, path: str | os.PathLike[str]) -> Path:
-        p = Path(path)
-        p.parent.mkdir(parents=True, exist_ok=True)
-        with open(p, "wb") as fh:
-            np.savez_compressed(
-                fh,
-                format=np.array(_FORMAT),
-                version=np.array(_VERSION),
-                X=self.X.astype(np.float32),
-                y=self.y.astype(np.int8),
-                t_s=self.t_s,
-                stage=self.stage.astype(np.int8),
-                set_name=np.array(self.set_name),
-                seed=np.array(self.seed),
-                success=np.array(self.success),
-            )
-        return p
+        arrays = {
+            "X": self.X.astype(np.float32),
+            "y": self.y.astype(np.int8),
+            "t_s": self.t_s,
+            "stage": self.stage.astype(np.int8),
+            "set_name": np.array(self.set_name),
+            "seed": np.array(self.seed),
+            "success": np.array(self.success),
+        }
+        return save_arrays(path, _FORMAT, _VERSION, arrays)
 
     @classmethod
     def load(cls, path: str | os.PathLike[str]) -> LabelledEpisode:
-        import zipfile
-        import zlib
-
         p = Path(path)
+        d = load_arrays(p, _FORMAT, _VERSION, "a monitoring episode")
         try:
-            with open(p, "rb") as fh, np.load(fh, allow_pickle=False) as d:
-                if "format" not in d.files or str(d["format"][()]) != _FORMAT:
-                    raise DataFormatError(f"{p}: not a multipih monitoring episode")
-                if int(d["version"][()]) != _VERSION:
-                    raise DataFormatError(f"{p}: unsupported version {int(d['version'][()])}")
-                ep = cls(
-                    X=d["X"].astype(float),
-                    y=d["y"].astype(np.int64),
-                    t_s=d["t_s"].astype(float),
-                    stage=d["stage"].astype(np.int64),
-                    set_name=str(d["set_name"][()]),
-                    seed=int(d["seed"][()]),
-                    success=bool(d["success"][()]),
-                )
-        except DataFormatError:
-            raise
-        except FileNotFoundError:
-            raise DataFormatError(f"{p}: no such file") from None
-        except (zipfile.BadZipFile, zlib.error, EOFError, OSError, ValueError, KeyError) as exc:
-            raise DataFormatError(f"{p}: damaged or not a monitoring episode ({exc})") from None
+            ep = cls(
+                X=d["X"].astype(float),
+                y=d["y"].astype(np.int64),
+                t_s=d["t_s"].astype(float),
+                stage=d["stage"].astype(np.int64),
+                set_name=str(d["set_name"][()]),
+                seed=int(d["seed"][()]),
+                success=bool(d["success"][()]),
+            )
+        except KeyError as exc:
+            raise DataFormatError(f"{p}: missing array {exc}") from None
         if ep.X.ndim != 2 or ep.X.shape[1] != N_SIGNALS or ep.y.shape != (ep.X.shape[0],):
             raise DataFormatError(f"{p}: X {ep.X.shape} and y {ep.y.shape} do not match")
         return ep

@@ -35,6 +35,7 @@ from scipy.special import logsumexp
 
 from multipih.exceptions import ConfigError, DataFormatError
 from multipih.learning.gmm import GaussianMixtureModel, fit_gmm
+from multipih.monitoring._npz import load_arrays, save_arrays
 from multipih.monitoring.features import N_SIGNALS, check_signals
 
 VARIANTS = ("per_signal", "joint")
@@ -235,8 +236,6 @@ class GMMMonitor(_Fitted):
     def save(self, path: str | os.PathLike[str]) -> Path:
         states = self._need_fit()
         arrays: dict[str, np.ndarray] = {
-            "format": np.array(_FORMAT),
-            "version": np.array(_VERSION),
             "kind": np.array("gmm"),
             "variant": np.array(self.variant),
             "states": states,
@@ -248,11 +247,7 @@ class GMMMonitor(_Fitted):
                 arrays[f"m{i}_{j}_weights"] = m.weights
                 arrays[f"m{i}_{j}_means"] = m.means
                 arrays[f"m{i}_{j}_covariances"] = m.covariances
-        p = Path(path)
-        p.parent.mkdir(parents=True, exist_ok=True)
-        with open(p, "wb") as fh:
-            np.savez_compressed(fh, **arrays)  # type: ignore[arg-type]
-        return p
+        return save_arrays(path, _FORMAT, _VERSION, arrays)
 
     @classmethod
     def load(cls, path: str | os.PathLike[str]) -> GMMMonitor:
@@ -303,21 +298,15 @@ class FuzzyClassifier(_Fitted):
 
     def save(self, path: str | os.PathLike[str]) -> Path:
         states = self._need_fit()
-        p = Path(path)
-        p.parent.mkdir(parents=True, exist_ok=True)
-        with open(p, "wb") as fh:
-            np.savez_compressed(
-                fh,
-                format=np.array(_FORMAT),
-                version=np.array(_VERSION),
-                kind=np.array("fuzzy"),
-                states=states,
-                mean=self.mean_,
-                scale=self.scale_,
-                mu=self.mu_,
-                sigma=self.sigma_,
-            )
-        return p
+        arrays = {
+            "kind": np.array("fuzzy"),
+            "states": states,
+            "mean": self.mean_,
+            "scale": self.scale_,
+            "mu": self.mu_,
+            "sigma": self.sigma_,
+        }
+        return save_arrays(path, _FORMAT, _VERSION, arrays)
 
     @classmethod
     def load(cls, path: str | os.PathLike[str]) -> FuzzyClassifier:
@@ -368,21 +357,7 @@ class BoostingClassifier:
 
 
 def _load_arrays(path: str | os.PathLike[str], kind: str) -> dict[str, np.ndarray]:
-    import zipfile
-    import zlib
-
-    p = Path(path)
-    try:
-        with open(p, "rb") as fh, np.load(fh, allow_pickle=False) as data:
-            d = {k: data[k] for k in data.files}
-    except FileNotFoundError:
-        raise DataFormatError(f"{p}: no such file") from None
-    except (zipfile.BadZipFile, zlib.error, EOFError, OSError, ValueError, AttributeError) as exc:
-        raise DataFormatError(f"{p}: damaged or not a monitor file ({exc})") from None
-    if str(d.get("format", np.array(""))[()]) != _FORMAT:
-        raise DataFormatError(f"{p}: not a multipih monitor file")
-    if int(d["version"][()]) != _VERSION:
-        raise DataFormatError(f"{p}: unsupported monitor version {int(d['version'][()])}")
+    d = load_arrays(path, _FORMAT, _VERSION, "a monitor file")
     if str(d["kind"][()]) != kind:
-        raise DataFormatError(f"{p}: a {d['kind'][()]!s} monitor, not a {kind} one")
+        raise DataFormatError(f"{path}: a {d['kind'][()]!s} monitor, not a {kind} one")
     return d

@@ -31,6 +31,7 @@ from typing import Any
 import numpy as np
 
 from multipih.exceptions import ConfigError, DataFormatError
+from multipih.monitoring._npz import load_arrays, save_arrays
 
 INITS = ("ed", "lr")
 _FORMAT = "multipih-hmm-recogniser"
@@ -242,8 +243,6 @@ class HMMRecogniser:
         if self.states_ is None:
             raise ConfigError("HMMRecogniser: not fitted (call fit(sequences) first)")
         arrays: dict[str, np.ndarray] = {
-            "format": np.array(_FORMAT),
-            "version": np.array(_VERSION),
             "init": np.array(self.init),
             "n_symbols": np.array(self.n_symbols),
             "n_hidden": np.array(self.n_hidden),
@@ -253,29 +252,14 @@ class HMMRecogniser:
             arrays[f"h{i}_start"] = m.startprob_
             arrays[f"h{i}_trans"] = m.transmat_
             arrays[f"h{i}_emis"] = m.emissionprob_
-        p = Path(path)
-        p.parent.mkdir(parents=True, exist_ok=True)
-        with open(p, "wb") as fh:
-            np.savez_compressed(fh, **arrays)  # type: ignore[arg-type]
-        return p
+        return save_arrays(path, _FORMAT, _VERSION, arrays)
 
     @classmethod
     def load(cls, path: str | os.PathLike[str]) -> HMMRecogniser:
-        import zipfile
-        import zlib
-
         from hmmlearn.hmm import CategoricalHMM
 
         p = Path(path)
-        try:
-            with open(p, "rb") as fh, np.load(fh, allow_pickle=False) as data:
-                d = {k: data[k] for k in data.files}
-        except FileNotFoundError:
-            raise DataFormatError(f"{p}: no such file") from None
-        except (zipfile.BadZipFile, zlib.error, EOFError, OSError, ValueError) as exc:
-            raise DataFormatError(f"{p}: damaged or not an HMM recogniser ({exc})") from None
-        if str(d.get("format", np.array(""))[()]) != _FORMAT:
-            raise DataFormatError(f"{p}: not a multipih HMM recogniser")
+        d = load_arrays(p, _FORMAT, _VERSION, "an HMM recogniser")
         rec = cls(int(d["n_symbols"][()]), n_hidden=int(d["n_hidden"][()]), init=str(d["init"][()]))
         rec.states_ = d["states"].astype(np.int64)
         models = []
