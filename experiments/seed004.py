@@ -24,6 +24,7 @@ from pathlib import Path
 
 from multipih.experiment import pipeline
 from multipih.experiment.episode import git_revision
+from multipih.experiment.options import json_nan
 from multipih.scenario import SEED004_SAC_SV_SR, SEED004_SCENARIOS
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -46,15 +47,6 @@ LABELS = {
     "pos2rot3": "±2 mm ±3°",
     "pos5rot7": "±5 mm ±7°",
 }
-
-
-def _denull(o):  # type: ignore[no-untyped-def]
-    """A summary read back: the nulls that stood for NaN are NaN again (for the formatting)."""
-    if isinstance(o, dict):
-        return {k: _denull(v) for k, v in o.items()}
-    if isinstance(o, list):
-        return [_denull(v) for v in o]
-    return float("nan") if o is None else o
 
 
 def run_one(out: Path, set_name: str, scenario: str, trials: int, args: argparse.Namespace) -> None:
@@ -81,7 +73,7 @@ def write_table(root: Path, sets: list[str]) -> str:
             f = root / s / scn / "summary.json"
             if not f.is_file():
                 continue
-            e = _denull(json.loads(f.read_text()))[s]
+            e = json_nan(json.loads(f.read_text()))[s]
             jl = (root / s / scn / "results.jsonl").read_text().splitlines()
             wall = sum(float(json.loads(x).get("wall_s", 0.0)) for x in jl if x.strip())
             rows.append({"set": s, "scenario": scn, **e, "trial_wall_s_sum": wall})

@@ -10,6 +10,8 @@ import argparse
 import json
 from pathlib import Path
 
+from multipih.experiment.options import json_nan
+
 ROOT = Path(__file__).resolve().parent.parent
 
 HEADER = (
@@ -18,15 +20,6 @@ HEADER = (
     "| a drop in the search (of them reached) | peak \\|f\\| [N] | failures |\n"
     "|---|---|---|---|---|---|---|---|---|"
 )
-
-
-def _denull(o):  # type: ignore[no-untyped-def]
-    """A summary read back: the nulls that stood for NaN are NaN again (for the formatting)."""
-    if isinstance(o, dict):
-        return {k: _denull(v) for k, v in o.items()}
-    if isinstance(o, list):
-        return [_denull(v) for v in o]
-    return float("nan") if o is None else o
 
 
 def row(name: str, s: dict) -> str:
@@ -52,7 +45,7 @@ def main() -> None:
     for name in args.sets:
         f = root / name / "summary.json"
         if f.is_file():
-            lines.append(row(name, _denull(json.loads(f.read_text(encoding="utf-8")))))
+            lines.append(row(name, json_nan(json.loads(f.read_text(encoding="utf-8")))))
     text = "\n".join(lines) + "\n"
     (root / "table.md").write_text(text, encoding="utf-8")
     print(text)

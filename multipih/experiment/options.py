@@ -199,6 +199,16 @@ def json_safe(o: Any) -> Any:
     return o
 
 
+def json_nan(o: Any) -> Any:
+    """The inverse for reading a summary back: the nulls :func:`json_safe` wrote for NaN are NaN
+    again (so that tables format them as before)."""
+    if isinstance(o, dict):
+        return {k: json_nan(v) for k, v in o.items()}
+    if isinstance(o, list):
+        return [json_nan(v) for v in o]
+    return float("nan") if o is None else o
+
+
 def json_text(o: Any, **kw: Any) -> str:
     """``json.dumps`` of :func:`json_safe` (``allow_nan=False``: a NaN left over is a bug)."""
     import json
