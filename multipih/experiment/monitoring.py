@@ -59,6 +59,7 @@ from multipih.monitoring.dataset import (
     split_by_episode,
     split_by_sample,
 )
+from multipih.sim import Observation
 
 #: seed 000's classification success rates [%] (Tables 1-4: two test sets) and training times [s]
 PAPER = {
@@ -95,33 +96,29 @@ def record_episode(
 ) -> LabelledEpisode:
     """One honest pipeline episode (the default truth spread) and its labelled samples, every
     ``every``-th control step."""
-    from multipih.experiment.pipeline import _sim, make_strategy
+    from multipih.experiment.pipeline import _sim, make_strategy, run_episode
     from multipih.scenario import draw_scenario
 
     sim = _sim(set_name, "ur5e")
     ps = sim.peg_set
     scn = draw_scenario(ps, np.random.default_rng(seed))
     strategy = make_strategy(sim, seed=seed, belief=scn.belief)
-    obs = sim.reset(seed, scn.truth)
-    strategy.reset(obs)
     T_h = sim.info.T_world_h  # the nominal hole frame: what the cell knows
     X, y, t, st = [], [], [], []
     k = 0
-    while not sim.done:
-        if strategy.finished:
-            if strategy.inserted:
-                sim.declare_inserted("stage 3 declared the insertion complete")
-            else:
-                sim.abort(strategy.failure or "strategy finished without inserting")
-            break
-        obs = sim.step(strategy.step(obs))
+
+    def sample(obs: Observation, st_: Any) -> None:
+        nonlocal k
         k += 1
         if k % every:
-            continue
+            return
         X.append(signals(obs, T_h))
         y.append(int(label_state(sim.ground_truth(with_contacts=True), ps, rules)))
         t.append(obs.t_s)
-        st.append(_STAGES.get(strategy.stage.value, 3))
+        st.append(_STAGES.get(st_.stage.value, 3))
+
+    # the pipeline's own episode loop (it ends on the strategy's claim or abort)
+    run_episode(sim, strategy, seed=seed, deviation=scn.truth, record=False, on_step=sample)
     return LabelledEpisode(
         X=np.asarray(X, dtype=float).reshape(-1, N_SIGNALS),
         y=np.asarray(y, dtype=np.int64),
