@@ -17,11 +17,18 @@ Steps, in this order (``<out>/<step>/`` each):
   seed004       python experiments/seed004.py --sets Q1 Q2 Q3 --trials 40 --trials-Q1 100
 
 A step's folder must be fresh (absent, empty, or only a README.md): ``--replace`` moves what is
-there into ``<out>/.replaced-<time>/<step>/`` first. Afterwards each step's folder (and each
-estimation run's) gets ``REPRODUCED.md``: the commands with their exit status and wall time,
-``git rev-parse HEAD`` (and whether the tree had uncommitted changes), the package versions, the
-machine. The pipeline, seed 004 and the demo use the packaged skills (multipih/data/skills), not
-the ones this script writes into <out>/skills.
+there into ``<out>/.replaced-<time>/<step>/`` first. ``--resume`` continues a reproduction that
+was stopped (a session's end, Ctrl-C): each step folder keeps ``reproduce-state.json`` (the
+revision, the invocation, each command's exit status and wall time); a command that finished
+with exit 0 is not run again, the others are re-run into their folders and resume trial by trial
+(the runners refuse a folder made with other settings or other code). A resume at another
+revision, with other arguments, or with uncommitted changes is refused.
+
+Afterwards each step's folder (and each estimation run's) gets ``REPRODUCED.md``: the commands
+with their exit status and wall time, ``git rev-parse HEAD`` (and whether the tree had
+uncommitted changes), the package versions, the machine. The pipeline, seed 004 and the demo
+use the packaged skills (multipih/data/skills), not the ones this script writes into
+<out>/skills.
 
 ``--quick``: every step with the smallest counts (Q1 only, one drive, one trial, three
 calibration trials, one method and one scenario), into a scratch folder (default
@@ -34,6 +41,7 @@ from __future__ import annotations
 
 import argparse
 import datetime
+import json
 import os
 import platform
 import shlex
@@ -50,6 +58,8 @@ ROOT = Path(__file__).resolve().parent.parent
 STEPS = ("validate-sim", "estimation", "skills", "table3", "stage1", "pipeline", "seed004")
 PACKAGES = ("multipih", "mujoco", "numpy", "scipy", "pin", "ruckig", "scikit-learn")
 REPRODUCED = "REPRODUCED.md"
+#: a step folder's record of this reproduction (revision, invocation, finished commands)
+STATE = "reproduce-state.json"
 #: files a fresh folder may already hold (hand-written notes, kept)
 KEEP = ("README.md",)
 QUICK_OUT = Path(tempfile.gettempdir()) / "multipih-reproduce-quick"
@@ -286,6 +296,78 @@ class Done:
     code: int
     start: float
     wall_s: float
+    #: how many calls it took (> 1: resumed after a stop; ``wall_s`` sums the finished calls)
+    attempts: int = 1
+
+
+# -- resuming -----------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class StepState:
+    """What ``<step>/reproduce-state.json`` records: the reproduction it belongs to and, per
+    command of the step (by its shown form), its exit status (-1: started, not finished: stopped
+    by a session's end), first start, the summed wall time of its finished calls and the number
+    of calls."""
+
+    revision: str
+    invocation: str
+    commands: dict[str, dict[str, float]]
+
+    def to_json(self) -> str:
+        return json.dumps(
+            {"revision": self.revision, "invocation": self.invocation, "commands": self.commands},
+            indent=1,
+            sort_keys=True,
+        )
+
+
+def read_state(folder: Path) -> StepState | None:
+    """The step's state file, or None when there is none; a damaged one is an error."""
+    path = folder / STATE
+    if not path.is_file():
+        return None
+    try:
+        raw = json.loads(path.read_text(encoding="utf-8"))
+        return StepState(str(raw["revision"]), str(raw["invocation"]), dict(raw["commands"]))
+    except (ValueError, KeyError, TypeError, UnicodeDecodeError) as exc:
+        raise SystemExit(
+            f"reproduce: error: {_rel(path)}: expected the state a reproduction wrote "
+            f"(revision, invocation, commands), got an unreadable file ({exc})"
+        ) from None
+
+
+def write_state(folder: Path, state: StepState) -> None:
+    folder.mkdir(parents=True, exist_ok=True)
+    tmp = folder / (STATE + ".tmp")
+    tmp.write_text(state.to_json() + "\n", encoding="utf-8")
+    tmp.replace(folder / STATE)
+
+
+def check_resumable(steps: list[Step], rev: tuple[str, int], invocation: str) -> None:
+    """``--resume``: every step folder with contents must hold this reproduction's state (same
+    revision, same invocation), and the tree must be clean (SystemExit 2 otherwise)."""
+    head, n_changed = rev
+    if n_changed:
+        raise SystemExit(
+            f"reproduce: error: --resume: expected a clean working tree at {head}, got "
+            f"{n_changed} changed tracked file(s); a reproduction runs one revision"
+        )
+    for s in steps:
+        if not _not_fresh(s.folder):
+            continue
+        st = read_state(s.folder)
+        if st is None:
+            raise SystemExit(
+                f"reproduce: error: --resume: {_rel(s.folder)} has contents but no {STATE}: "
+                "it was not made by a reproduction; use --replace or another --out"
+            )
+        if st.revision != head or st.invocation != invocation:
+            raise SystemExit(
+                f"reproduce: error: --resume: {_rel(s.folder)} was made at revision "
+                f"{st.revision[:12]} by `{st.invocation}`, this is {head[:12]} by "
+                f"`{invocation}`; resume with the same revision and arguments"
+            )
 
 
 def write_reproduced(
@@ -321,8 +403,15 @@ def write_reproduced(
         "|---|---|---|",
     ]
     for d in done:
-        lines.append(f"| `{d.command.shown}` | {d.code} | {d.wall_s:.0f} |")
+        again = f" (in {d.attempts} calls: resumed)" if d.attempts > 1 else ""
+        lines.append(f"| `{d.command.shown}` | {d.code} | {d.wall_s:.0f}{again} |")
     lines.append("")
+    if any(d.attempts > 1 for d in done):
+        lines += [
+            "A resumed command's wall time sums its calls that finished (a call stopped by a "
+            "session's end is not counted; its trials were kept and not run again).",
+            "",
+        ]
     folder.mkdir(parents=True, exist_ok=True)
     path = folder / REPRODUCED
     path.write_text("\n".join(lines), encoding="utf-8")
@@ -408,17 +497,28 @@ def build_parser() -> argparse.ArgumentParser:
         action="store_true",
         help="move the contents of step folders that are not fresh into <out>/.replaced-<time>/",
     )
+    ap.add_argument(
+        "--resume",
+        action="store_true",
+        help="continue a stopped reproduction (same revision and arguments): finished commands "
+        "are kept, the others continue trial by trial",
+    )
     return ap
 
 
 def main(argv: list[str] | None = None) -> int:
     argv = sys.argv[1:] if argv is None else list(argv)
     args = build_parser().parse_args(argv)
+    if args.resume and args.replace:
+        raise SystemExit("reproduce: error: --resume and --replace: expected one of them, got both")
     scratch = args.quick and args.out is None
     out = (QUICK_OUT if scratch else ROOT / "results") if args.out is None else args.out
     out = Path(out).resolve()
     steps = build_steps(out, quick=args.quick, only=tuple(args.only))
-    invocation = shlex.join(["python", "experiments/reproduce.py", *argv])
+    # the invocation without --resume: a resumed run is the same reproduction
+    invocation = shlex.join(
+        ["python", "experiments/reproduce.py", *(a for a in argv if a != "--resume")]
+    )
     rev = revision()
     print(f"reproduce: {len(steps)} step(s) into {_rel(out)} at revision {rev[0]}")
     if rev[1]:
@@ -426,22 +526,44 @@ def main(argv: list[str] | None = None) -> int:
     for s in steps:
         stale = _not_fresh(s.folder)
         note = (
-            f"  (not fresh: {len(stale)} entries; needs --replace)" if stale and not scratch else ""
+            f"  (not fresh: {len(stale)} entries; needs --replace or --resume)"
+            if stale and not scratch
+            else ""
         )
         print(f"{s.name}  ->  {_rel(s.folder)}{note}")
         for c in s.commands:
             print(f"  $ {c.shown}")
     if args.dry_run:
         return 0
-    make_fresh(steps, out, replace=args.replace, scratch=scratch)
+    if args.resume:
+        check_resumable(steps, rev, invocation)
+    else:
+        make_fresh(steps, out, replace=args.replace, scratch=scratch)
     failed: list[str] = []
     for s in steps:
         done: list[Done] = []
+        old = read_state(s.folder) if args.resume else None
+        state = StepState(rev[0], invocation, dict(old.commands) if old else {})
+        write_state(s.folder, state)
         for c in s.commands:
+            prev = state.commands.get(c.shown)
+            if prev is not None and int(prev["code"]) == 0:
+                print(f"\nreproduce [{s.name}]: done before: $ {c.shown}", flush=True)
+                done.append(Done(c, 0, prev["start"], prev["wall_s"], int(prev.get("attempts", 1))))
+                continue
             print(f"\nreproduce [{s.name}]: $ {c.shown}", flush=True)
             t0 = time.time()
+            before = prev["wall_s"] if prev else 0.0
+            tries = int(prev.get("attempts", 1)) + 1 if prev else 1
+            start = prev["start"] if prev else t0
+            entry = {"code": -1, "start": start, "wall_s": before, "attempts": tries}
+            state.commands[c.shown] = entry
+            write_state(s.folder, state)
             code = run_command(c)
-            done.append(Done(c, code, t0, time.time() - t0))
+            wall = before + time.time() - t0
+            done.append(Done(c, code, start, wall, tries))
+            state.commands[c.shown] = {**entry, "code": code, "wall_s": wall}
+            write_state(s.folder, state)
             if code != 0:
                 failed.append(f"{s.name}: `{c.shown}` exited {code}")
                 print(f"reproduce [{s.name}]: exited {code}", flush=True)

@@ -4,6 +4,7 @@ a step folder must be fresh; REPRODUCED.md says what made it. Nothing here runs 
 from __future__ import annotations
 
 import importlib.util
+import json
 import shlex
 import sys
 from pathlib import Path
@@ -177,3 +178,69 @@ def test_reproduced_md_names_command_revision_versions_machine_and_wall_time(
     assert est.count("multipih experiment estimation") == 8
     one = (tmp_path / "estimation" / "Q2_noise_off" / "REPRODUCED.md").read_text()
     assert one.count("multipih experiment estimation") == 1 and "--noise off" in one
+
+
+@pytest.fixture
+def clean_rev(monkeypatch: pytest.MonkeyPatch) -> list[tuple[str, int]]:
+    """The revision reproduce sees (a clean tree at a fixed head, unless a test changes it)."""
+    rev = [("a" * 40, 0)]
+    monkeypatch.setattr(reproduce, "revision", lambda: rev[0])
+    return rev
+
+
+def test_resume_runs_only_what_did_not_finish_and_sums_the_wall_time(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, clean_rev: list[tuple[str, int]]
+) -> None:
+    calls: list[str] = []
+    fail = {"Q2_noise_off"}
+
+    def fake(cmd: Any) -> int:
+        calls.append(cmd.folder.name)
+        cmd.folder.mkdir(parents=True, exist_ok=True)
+        (cmd.folder / "results.jsonl").write_text("{}\n")
+        return 1 if cmd.folder.name in fail else 0
+
+    monkeypatch.setattr(reproduce, "run_command", fake)
+    argv = ["--out", str(tmp_path), "--only", "estimation", "stage1"]
+    assert reproduce.main(argv) == 1  # one estimation run "stopped" (exit 1)
+    assert len(calls) == 9
+    state = json.loads((tmp_path / "estimation" / reproduce.STATE).read_text())
+    (q2_off,) = [k for k in state["commands"] if "--noise off" in k and "Q2" in k]
+    assert state["commands"][q2_off]["code"] == 1
+    # without --resume the folders are not fresh: refused before anything runs
+    calls.clear()
+    with pytest.raises(SystemExit, match="expected fresh step folders"):
+        reproduce.main(argv)
+    assert not calls
+    fail.clear()
+    assert reproduce.main([*argv, "--resume"]) == 0
+    assert calls == ["Q2_noise_off"]  # the eight others and stage 1 finished before
+    text = (tmp_path / "estimation" / "REPRODUCED.md").read_text()
+    assert "(in 2 calls: resumed)" in text and text.count("| 0 |") == 8
+    assert "python experiments/reproduce.py --out" in text and "--resume" not in text
+
+
+def test_resume_refuses_another_revision_other_arguments_a_dirty_tree_and_foreign_folders(
+    tmp_path: Path, no_runs: list[Any], clean_rev: list[tuple[str, int]]
+) -> None:
+    argv = ["--out", str(tmp_path), "--only", "stage1"]
+    assert reproduce.main(argv) == 0
+    clean_rev[0] = ("b" * 40, 0)
+    with pytest.raises(SystemExit, match=r"made at revision aaaaaaaaaaaa.*this is bbbbbbbbbbbb"):
+        reproduce.main([*argv, "--resume"])
+    clean_rev[0] = ("a" * 40, 0)
+    with pytest.raises(SystemExit, match="resume with the same revision and arguments"):
+        reproduce.main([*argv, "--quick", "--resume"])
+    clean_rev[0] = ("a" * 40, 3)
+    with pytest.raises(SystemExit, match=r"expected a clean working tree.*3 changed"):
+        reproduce.main([*argv, "--resume"])
+    clean_rev[0] = ("a" * 40, 0)
+    (tmp_path / "pipeline").mkdir()
+    (tmp_path / "pipeline" / "results.jsonl").write_text("{}\n")
+    with pytest.raises(SystemExit, match=r"pipeline has contents but no reproduce-state.json"):
+        reproduce.main(["--out", str(tmp_path), "--only", "pipeline", "--resume"])
+    (tmp_path / "stage1" / reproduce.STATE).write_text("{not json")
+    with pytest.raises(SystemExit, match="expected the state a reproduction wrote"):
+        reproduce.main([*argv, "--resume"])
+    with pytest.raises(SystemExit, match="expected one of them, got both"):
+        reproduce.main([*argv, "--resume", "--replace"])
