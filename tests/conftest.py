@@ -4,9 +4,14 @@ from __future__ import annotations
 
 import pytest
 
+from multipih.experiment.runner import one_thread_per_worker
 from multipih.geometry import PegHoleSet, load_set
 from multipih.model import SceneConfig
 from multipih.sim import SensorConfig, Sim, SimConfig
+
+# one BLAS/OpenMP thread, as every experiment worker: on a loaded 2-core machine BLAS threads
+# made one GMM fit ten times slower
+one_thread_per_worker()
 
 
 def small_set(**changes: object) -> PegHoleSet:

@@ -124,12 +124,27 @@ def _fake_episodes(n: int = 6) -> list:
     return eps
 
 
-def test_the_experiment_scores_every_monitor_on_held_out_episodes() -> None:
+def test_the_experiment_scores_every_monitor_on_held_out_episodes(tmp_path) -> None:
     from multipih.experiment.monitoring import METHODS, evaluate_hmm, evaluate_set
+    from multipih.monitoring import GMMMonitor
 
     eps = _fake_episodes()
-    r = evaluate_set(eps, test_fraction=0.34, train_per_state=150, test_per_state=50, seed=0)
+    r = evaluate_set(
+        eps,
+        test_fraction=0.34,
+        train_per_state=150,
+        test_per_state=50,
+        seed=0,
+        save_monitor=tmp_path / "m.npz",
+    )
     assert set(r["train_episodes"]).isdisjoint(r["test_episodes"])
+    # the in-loop monitor over every step of the held-out episodes (600 steps each)
+    on = r["online"]
+    assert on["steps"] == 600 * len(r["test_episodes"]) and on["dt_s"] == 0.01
+    assert on["raw"]["agreement"] > 0.9 and on["filtered"]["agreement"] > 0.9
+    assert set(on["filtered"]["per_state"]) == {"free", "constrained", "aligned"}
+    saved = GMMMonitor.load(tmp_path / "m.npz")
+    assert list(saved.states_) == [0, 2, 4]
     assert set(r["methods"]) == set(METHODS)
     assert r["methods"]["gmm_joint"]["csr_episode"] > 0.9
     assert sum(map(sum, r["methods"]["gmm_joint"]["confusion"])) == 150  # 50 per state
@@ -145,3 +160,23 @@ def test_the_monitoring_cli_refuses_bad_arguments(capsys) -> None:
     assert "--episodes" in capsys.readouterr().err
     assert main(["experiment", "monitoring", "--out", "/tmp/x", "--test-fraction", "1.5"]) == 2
     assert "--test-fraction" in capsys.readouterr().err
+
+
+def test_evaluate_only_needs_the_recorded_episodes_with_the_same_settings(tmp_path, capsys) -> None:
+    import json
+
+    from multipih.cli import main
+
+    out = tmp_path / "mon"
+    args = ["experiment", "monitoring", "--out", str(out), "--sets", "Q1", "--episodes", "2"]
+    assert main([*args, "--evaluate-only"]) == 2
+    assert "expected episodes recorded in" in capsys.readouterr().err
+    out.mkdir()
+    settings = {"experiment": "monitoring", "seed": 3000, "every": 5, "code": "x"}
+    (out / "settings.json").write_text(json.dumps({"settings": settings, "revision": "abc"}))
+    (out / "results.jsonl").write_text(json.dumps({"id": "Q1_000", "set": "Q1"}) + "\n")
+    assert main([*args, "--evaluate-only"]) == 2
+    err = capsys.readouterr().err
+    assert "expected 2 recorded episodes" in err and "1 missing (Q1_001)" in err
+    assert main([*args, "--evaluate-only", "--every", "2"]) == 2
+    assert "other settings (every: stored 5, now 2)" in capsys.readouterr().err

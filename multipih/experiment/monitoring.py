@@ -130,6 +130,44 @@ def record_episode(
     )
 
 
+def recorded_episodes(
+    out: Path, specs: list[dict[str, Any]], settings: dict[str, Any]
+) -> tuple[list[dict[str, Any]], dict[str, Any]]:
+    """``--evaluate-only``: the rows of episodes recorded earlier in ``out`` with the same
+    settings (the code may differ: the evaluation is re-run with this code, the recording is
+    not), and where they came from. A missing episode or other settings are a ConfigError."""
+    import json
+
+    from multipih.exceptions import ConfigError
+    from multipih.experiment.runner import SETTINGS, load_results
+
+    f = out / SETTINGS
+    if not f.is_file():
+        raise ConfigError(
+            f"--evaluate-only: expected episodes recorded in {str(out)!r} (its {SETTINGS}), got "
+            "none; run without --evaluate-only to record them"
+        )
+    stored = json.loads(f.read_text(encoding="utf-8"))
+    old = stored.get("settings", {})
+    diff = [
+        f"{k}: stored {old.get(k)!r}, now {v!r}" for k, v in settings.items() if old.get(k) != v
+    ]
+    if diff:
+        raise ConfigError(
+            f"--evaluate-only: {out} was recorded with other settings ({'; '.join(diff)})"
+        )
+    done = load_results(out)
+    missing = [sp["id"] for sp in specs if sp["id"] not in done]
+    if missing:
+        raise ConfigError(
+            f"--evaluate-only: expected {len(specs)} recorded episodes in {out}, {len(missing)} "
+            f"missing ({', '.join(missing[:5])}{' ...' if len(missing) > 5 else ''}); run without "
+            "--evaluate-only to record them"
+        )
+    prov = {"episodes_revision": stored.get("revision"), "episodes_code": old.get("code")}
+    return [done[sp["id"]] for sp in specs], prov
+
+
 def episode_trial(spec: dict[str, Any]) -> dict[str, Any]:
     """One recorded episode (module level, for ``run_trials``)."""
     ep = record_episode(spec["set"], int(spec["seed"]), every=int(spec["every"]))
@@ -170,6 +208,42 @@ def _counts(y: np.ndarray) -> dict[str, int]:
     return {STATE_NAMES[int(s)]: int(np.count_nonzero(y == s)) for s in np.unique(y)}
 
 
+def evaluate_online(
+    model: GMMMonitor, episodes: list[LabelledEpisode], dt_s: float
+) -> dict[str, Any]:
+    """The monitor as it runs in the loop (:class:`~multipih.monitoring.online.OnlineMonitor`),
+    over every recorded step of whole episodes, per-sample (``raw``) and with the forward filter
+    (``filtered``, the default ``dwell_s``): the fraction of steps whose state is the true one,
+    overall, per true state and per strategy stage."""
+    from multipih.monitoring.online import OnlineMonitor, OnlineMonitorConfig
+
+    out: dict[str, Any] = {"dt_s": dt_s, "steps": int(sum(e.y.shape[0] for e in episodes))}
+    for name, cfg in (
+        ("raw", OnlineMonitorConfig(dt_s=dt_s, dwell_s=None)),
+        ("filtered", OnlineMonitorConfig(dt_s=dt_s)),
+    ):
+        pred, true, stage = [], [], []
+        for e in episodes:
+            mon = OnlineMonitor(model, np.eye(4), cfg)  # recorded signals: no frame needed
+            pred.append(
+                [int(mon.update_signals(x, t).state) for x, t in zip(e.X, e.t_s, strict=True)]
+            )
+            true.append(e.y)
+            stage.append(e.stage)
+        P, Y, S = np.concatenate(pred), np.concatenate(true), np.concatenate(stage)
+        out[name] = {
+            "agreement": float(np.mean(P == Y)) if Y.size else float("nan"),
+            "per_state": {STATE_NAMES[s]: float(np.mean(P[Y == s] == s)) for s in np.unique(Y)},
+            "per_stage": {
+                n: float(np.mean(P[S == k] == Y[S == k]))
+                for n, k in _STAGES.items()
+                if (S == k).any()
+            },
+            "dwell_s": cfg.dwell_s,
+        }
+    return out
+
+
 def evaluate_set(
     episodes: list[LabelledEpisode],
     *,
@@ -177,8 +251,12 @@ def evaluate_set(
     train_per_state: int,
     test_per_state: int,
     seed: int,
+    every: int = 5,
+    save_monitor: Path | None = None,
 ) -> dict[str, Any]:
-    """Fit and score every monitor on one set's episodes (see the module docstring)."""
+    """Fit and score every monitor on one set's episodes (see the module docstring). The joint
+    EM-GMM is also run as the in-loop monitor over the whole held-out episodes
+    (:func:`evaluate_online`) and, with ``save_monitor``, saved there (plain arrays)."""
     tr_idx, te_idx = split_by_episode(len(episodes), test_fraction, seed)
     X_tr_all = np.concatenate([episodes[i].X for i in tr_idx])
     y_tr_all = np.concatenate([episodes[i].y for i in tr_idx])
@@ -222,6 +300,10 @@ def evaluate_set(
             "predict_us": _per_step_us(model, X_te),
             "confusion": conf.tolist(),
         }
+        if m == "gmm_joint":
+            out["online"] = evaluate_online(model, [episodes[i] for i in te_idx], 0.002 * every)
+            if save_monitor is not None:
+                model.save(save_monitor)
     return out
 
 
@@ -343,6 +425,26 @@ def write_tables(out: Path, summary: dict[str, Any]) -> None:
                 f"{paper}: {pc} / {pt} |"
             )
             rows.append({"set": s, "method": m, **{k: v for k, v in r.items() if k != "confusion"}})
+    on = [(s, e["online"]) for s, e in summary.items() if not s.startswith("_") and "online" in e]
+    if on:
+        lines += [
+            "",
+            "The joint EM-GMM as the in-loop monitor (`multipih.monitoring.online`), over every "
+            "recorded step of the whole held-out episodes (no per-state sampling: the states in "
+            "the proportions an episode has them):",
+            "",
+            "| set | steps | per-sample | forward filter | worst state, filtered |",
+            "|---|---|---|---|---|",
+        ]
+        for s, o in on:
+            f = o["filtered"]
+            worst = min(f["per_state"].items(), key=lambda kv: kv[1]) if f["per_state"] else None
+            lines.append(
+                f"| {s} | {o['steps']} at {1e3 * o['dt_s']:.0f} ms | "
+                f"{100 * o['raw']['agreement']:.1f} % | {100 * f['agreement']:.1f} % "
+                f"(dwell {f['dwell_s']} s) | "
+                + (f"{worst[0]} {100 * worst[1]:.1f} % |" if worst else "— |")
+            )
     text = "\n".join(lines) + "\n"
     (out / "monitoring.md").write_text(text, encoding="utf-8")
     hl = [
@@ -410,6 +512,12 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument(
         "--processes", type=int, default=None, help="worker processes (default: all cores)"
     )
+    p.add_argument(
+        "--evaluate-only",
+        action="store_true",
+        help="do not record: fit and score on the episodes already recorded in --out with the "
+        "same settings (the recording's revision is kept in summary.json)",
+    )
     add_force_new_argument(p)
     add_scheduler_argument(p)
 
@@ -447,22 +555,28 @@ def run(args: argparse.Namespace) -> int:
         for i in range(args.episodes)
         for s in args.sets
     ]
+    settings = {"experiment": "monitoring", "seed": args.seed, "every": args.every}
     t0 = time.perf_counter()
-    rows = run_trials(
-        episode_trial,
-        specs,
-        out,
-        processes=args.processes,
-        scheduler=check_scheduler("--scheduler", getattr(args, "scheduler", None)),
-        label=f"monitoring episodes ({len(args.sets)} sets × {args.episodes})",
-        settings={"experiment": "monitoring", "seed": args.seed, "every": args.every},
-        force_new=getattr(args, "force_new", False),
-    )
+    provenance: dict[str, Any] = {}
+    if getattr(args, "evaluate_only", False):
+        rows, provenance = recorded_episodes(out, specs, settings)
+    else:
+        rows = run_trials(
+            episode_trial,
+            specs,
+            out,
+            processes=args.processes,
+            scheduler=check_scheduler("--scheduler", getattr(args, "scheduler", None)),
+            label=f"monitoring episodes ({len(args.sets)} sets × {args.episodes})",
+            settings=settings,
+            force_new=getattr(args, "force_new", False),
+        )
     t_rec = time.perf_counter() - t0
     summary: dict[str, Any] = {}
     for s in args.sets:
         eps = [
-            LabelledEpisode.load(r["path"])
+            # the folder's own copy (the stored path names the folder it was recorded in)
+            LabelledEpisode.load(out / "episodes" / f"{r['id']}.npz")
             for r in rows
             if r.get("set") == s and "error" not in r and r.get("samples", 0) > 0
         ]
@@ -475,6 +589,8 @@ def run(args: argparse.Namespace) -> int:
             train_per_state=args.train_per_state,
             test_per_state=args.test_per_state,
             seed=args.seed,
+            every=args.every,
+            save_monitor=out / f"monitor_{s}.npz",
         )
         summary[s]["hmm"] = evaluate_hmm(
             eps, test_fraction=args.test_fraction, seed=args.seed, seq_len=args.hmm_seq
@@ -487,6 +603,7 @@ def run(args: argparse.Namespace) -> int:
         )
     summary["_run"] = {
         "revision": git_revision(),
+        **provenance,
         "episodes": args.episodes,
         "seed": args.seed,
         "every": args.every,

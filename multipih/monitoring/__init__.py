@@ -11,6 +11,7 @@ from multipih.monitoring.labels import (
     parts_in_contact,
     tilt_deg,
 )
+from multipih.monitoring.online import MonitorReading, OnlineMonitor, OnlineMonitorConfig
 
 __all__ = [
     "N_SIGNALS",
@@ -21,6 +22,9 @@ __all__ = [
     "FuzzyClassifier",
     "GMMMonitor",
     "LabelRules",
+    "MonitorReading",
+    "OnlineMonitor",
+    "OnlineMonitorConfig",
     "check_signals",
     "label_state",
     "parts_in_contact",

@@ -125,6 +125,7 @@ class _Stacked:
         self.n = len(models)
         # components are grouped by mixture, in order: the start of each group
         self.starts = np.flatnonzero(np.r_[True, np.diff(self.owner) != 0])
+        self.sizes = np.diff(np.r_[self.starts, len(self.owner)])  # components per mixture
 
     def log_pdf(self, Z: np.ndarray) -> np.ndarray:
         """log p(z) under every mixture, shape (N, n_mixtures)."""
@@ -132,7 +133,7 @@ class _Stacked:
         W = np.einsum("nmd,mde->nme", R, self.P)
         lp = self.lognorm[None] - 0.5 * np.einsum("nme,nme->nm", W, W)  # (N, M)
         top = np.maximum.reduceat(lp, self.starts, axis=1)
-        ex = np.exp(lp - np.repeat(top, np.diff(np.r_[self.starts, lp.shape[1]]), axis=1))
+        ex = np.exp(lp - np.repeat(top, self.sizes, axis=1))
         return top + np.log(np.add.reduceat(ex, self.starts, axis=1))
 
 
