@@ -96,3 +96,52 @@ def test_load_and_bad_configuration(model: GMMMonitor, tmp_path: Path) -> None:
         OnlineMonitor(model, np.eye(3))
     with pytest.raises(ConfigError, match="not fitted"):
         OnlineMonitor(GMMMonitor("joint"), np.eye(4))
+
+
+def test_in_loop_score_counts_agreement_stage_conflicts_and_cost(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    from types import SimpleNamespace
+
+    import multipih.experiment.monitoring as em
+    from multipih.monitoring.online import MonitorReading
+
+    truth = iter([ContactState.FREE, ContactState.CONSTRAINED, ContactState.SEATED])
+    monkeypatch.setattr(em, "label_state", lambda gt, ps: next(truth))
+    F, Ti = ContactState.FREE, ContactState.TILTED
+    said = iter([F, Ti, F, Ti, F, F])  # steps 1-6; every 2nd is scored: TILTED, TILTED, FREE
+    mon = SimpleNamespace(update=lambda obs: MonitorReading(0.0, next(said), np.zeros(6)))
+    sim = SimpleNamespace(ground_truth=lambda with_contacts: None, peg_set=None)
+    score = em.InLoopScore(sim, mon, every=2)
+    stages = ["stage1", "stage1", "stage2", "stage2", "stage3", "stage3"]
+    for st in stages:
+        score(None, SimpleNamespace(stage=SimpleNamespace(value=st)))
+    row = score.row()
+    # scored: stage1 TILTED vs FREE (wrong, and not a stage-1 state), stage2 TILTED vs
+    # CONSTRAINED (wrong, allowed), stage3 FREE vs SEATED (wrong, not a stage-3 state)
+    assert row["monitor_scored_steps"] == 3 and row["monitor_agreement"] == 0.0
+    assert row["monitor_stage_conflict"] == pytest.approx(2 / 3)
+    assert row["monitor_conflicts"] == "stage1:tilted=1;stage3:free=1"
+    assert row["monitor_us_max"] >= row["monitor_us_median"] > 0.0
+
+
+def test_the_pipeline_refuses_a_missing_monitor(tmp_path: Path, capsys) -> None:
+    from multipih.cli import main
+    from multipih.monitoring.online import packaged_monitor
+
+    with pytest.raises(ConfigError, match="expected a packaged monitor for set 'Q9'"):
+        packaged_monitor("Q9", root=tmp_path)
+    code = main(
+        [
+            "experiment",
+            "pipeline",
+            "--sets",
+            "Q1",
+            "--out",
+            str(tmp_path / "p"),
+            "--monitor",
+            str(tmp_path / "none.npz"),
+        ]
+    )
+    assert code == 2
+    assert "--monitor: expected a monitor file (.npz) or 'packaged'" in capsys.readouterr().err

@@ -183,6 +183,61 @@ def episode_trial(spec: dict[str, Any]) -> dict[str, Any]:
     }
 
 
+#: the contact states each stage of the strategy moves through (what a monitor that disagrees
+#: with the stage is measured against): stage 1 searches the top face and adjusts into the
+#: constrained state; stage 2 holds it and turns the plate towards the hole axis; stage 3
+#: inserts from the residual tilt to the seat. The retract and done phases accept any state.
+STAGE_STATES = {
+    "stage1": frozenset({"free", "touch", "constrained"}),
+    "stage2": frozenset({"constrained", "tilted"}),
+    "stage3": frozenset({"constrained", "tilted", "aligned", "seated"}),
+}
+
+
+class InLoopScore:
+    """Runs an :class:`~multipih.monitoring.online.OnlineMonitor` inside an episode (as a
+    ``run_episode`` step hook) and scores it: every step the monitor reads the observation and
+    its wall time is taken; every ``every``-th step its state is compared with the true label
+    (the simulator's, for scoring only) and with the strategy's stage (:data:`STAGE_STATES`)."""
+
+    def __init__(self, sim: Any, monitor: Any, every: int = 5) -> None:
+        self.sim, self.monitor, self.every = sim, monitor, int(every)
+        self.k = 0
+        self.us: list[float] = []
+        self.scored = self.agree = self.conflict = 0
+        self.conflicts: dict[str, int] = {}
+
+    def __call__(self, obs: Observation, strategy: Any) -> None:
+        t0 = time.perf_counter()
+        reading = self.monitor.update(obs)
+        self.us.append((time.perf_counter() - t0) * 1e6)
+        self.k += 1
+        if self.k % self.every:
+            return
+        truth = label_state(self.sim.ground_truth(with_contacts=True), self.sim.peg_set)
+        name = STATE_NAMES[int(reading.state)]
+        self.scored += 1
+        self.agree += int(int(truth) == int(reading.state))
+        allowed = STAGE_STATES.get(strategy.stage.value)
+        if allowed is not None and name not in allowed:
+            self.conflict += 1
+            key = f"{strategy.stage.value}:{name}"
+            self.conflicts[key] = self.conflicts.get(key, 0) + 1
+
+    def row(self) -> dict[str, Any]:
+        us = np.asarray(self.us) if self.us else np.full(1, np.nan)
+        n = max(self.scored, 1)
+        return {
+            "monitor_agreement": self.agree / n if self.scored else float("nan"),
+            "monitor_scored_steps": self.scored,
+            "monitor_stage_conflict": self.conflict / n if self.scored else float("nan"),
+            "monitor_conflicts": ";".join(f"{k}={v}" for k, v in sorted(self.conflicts.items())),
+            "monitor_us_median": float(np.median(us)),
+            "monitor_us_p999": float(np.percentile(us, 99.9)),
+            "monitor_us_max": float(us.max()),
+        }
+
+
 def _make(method: str, seed: int) -> Any:
     if method == "gmm_joint":
         return GMMMonitor("joint", k_range=range(1, 7), seed=seed)

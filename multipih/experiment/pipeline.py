@@ -25,6 +25,7 @@ from typing import Any
 
 import numpy as np
 
+from multipih.exceptions import ConfigError
 from multipih.experiment.episode import Episode, EpisodeRecorder, git_revision
 from multipih.experiment.options import (
     add_sets_argument,
@@ -132,8 +133,6 @@ _SKILL_FIELDS = (
 def _check_skill_part(peg_set: PegHoleSet) -> None:
     """A packaged skill is found by the set's name: refuse it for a spec that only shares the
     name with the packaged set (its GMM and μ* were learned on another part)."""
-    from multipih.exceptions import ConfigError
-
     try:
         packaged = load_set(peg_set.name)
     except Exception:  # no packaged spec of that name: nothing to compare (a user's skill)
@@ -270,7 +269,11 @@ def pipeline_trial(spec: dict[str, Any]) -> dict[str, Any]:
     declarations: list[dict[str, Any]] = []
     criteria = Stage1Criteria()
 
+    score = _in_loop_monitor(sim, spec.get("monitor"))
+
     def on_step(obs: Observation, st: ThreeStageStrategy) -> None:
+        if score is not None:
+            score(obs, st)
         n = sum(1 for e in st.events if e["kind"] == "constrained_state")
         if n > len(declarations):
             chk = check_truth(
@@ -301,11 +304,46 @@ def pipeline_trial(spec: dict[str, Any]) -> dict[str, Any]:
             "declaration_why": ";".join(d["why"] for d in declarations if not d["ok"]),
         }
     )
+    if score is not None:
+        row.update(score.row())
     if ep is not None:
         path = Path(spec["out"]) / "episodes" / f"{spec['id']}.npz"
         ep.save(path)
         row["episode_path"] = str(path)
     return row
+
+
+def _in_loop_monitor(sim: Sim, monitor: str | None) -> Any:
+    """``--monitor``: the in-loop contact-state monitor and its scorer, or None. ``monitor`` is
+    a monitor file, or ``"packaged"`` for the set's packaged one."""
+    if not monitor:
+        return None
+    from multipih.experiment.monitoring import InLoopScore
+    from multipih.monitoring.online import OnlineMonitor, packaged_monitor
+
+    path = packaged_monitor(sim.peg_set.name) if monitor == "packaged" else Path(monitor)
+    if monitor == "packaged":
+        _check_skill_part(sim.peg_set)  # the packaged monitor was trained on the packaged part
+    return InLoopScore(sim, OnlineMonitor.load(path, sim.info.T_world_h))
+
+
+def check_monitor(name: str, value: str | None, sets: list[str]) -> str | None:
+    """``--monitor`` before anything runs: the packaged monitor of every set exists, or the
+    given file loads."""
+    if not value:
+        return None
+    from multipih.monitoring import GMMMonitor
+    from multipih.monitoring.online import packaged_monitor
+
+    if value == "packaged":
+        for s in sets:
+            packaged_monitor(load_set(s).name)
+        return value
+    path = Path(value)
+    if not path.is_file():
+        raise ConfigError(f"{name}: expected a monitor file (.npz) or 'packaged', got {value!r}")
+    GMMMonitor.load(path)
+    return str(path.resolve())
 
 
 #: what a run writes in its folder (besides ``episodes/``)
@@ -337,6 +375,16 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
         help="give the holes this 45° entry chamfer instead of the spec's (Table III used 0.5) "
         "(default: the spec's)",
     )
+    p.add_argument(
+        "--monitor",
+        nargs="?",
+        const="packaged",
+        default=None,
+        metavar="FILE",
+        help="run the contact-state monitor in the loop and score it against the truth: a "
+        "monitor file from `multipih experiment monitoring`, or none for the set's packaged one "
+        "(default: no monitor)",
+    )
     add_spread_arguments(p)
     add_force_new_argument(p)
     add_scheduler_argument(p)
@@ -357,6 +405,7 @@ def run(args: argparse.Namespace) -> int:
         load_set(s)  # a bad spec file is refused now, not in every worker
     out = Path(args.out)
     spread = spread_from_args(args)
+    monitor = check_monitor("--monitor", getattr(args, "monitor", None), args.sets)
     specs = [
         {
             "id": f"{s}_{args.drive}_{i:03d}",
@@ -368,6 +417,7 @@ def run(args: argparse.Namespace) -> int:
             "spread": asdict(spread),
             "scenario": args.scenario or "honest",
             "search": args.search,
+            "monitor": monitor,
             "out": str(out),
         }
         for i in range(args.trials)  # trial-major: an interrupted run covers every set
@@ -383,6 +433,8 @@ def run(args: argparse.Namespace) -> int:
         "scenario": args.scenario or "honest",
         "search": args.search,
     }
+    if monitor:  # (absent when off: folders made before the option resume as they were)
+        settings["monitor"] = monitor
     rows = run_trials(
         pipeline_trial,
         specs,
@@ -470,6 +522,14 @@ def summarise(rows: list[dict[str, Any]], sets: list[str]) -> dict[str, Any]:
             if ok
             else float("nan"),
         }
+        if any("monitor_agreement" in r for r in rs):
+            entry["monitor_agreement_mean"] = _mean([r.get("monitor_agreement") for r in rs])
+            entry["monitor_agreement_min"] = _min([r.get("monitor_agreement") for r in rs])
+            entry["monitor_stage_conflict_mean"] = _mean(
+                [r.get("monitor_stage_conflict") for r in rs]
+            )
+            entry["monitor_us_median"] = _mean([r.get("monitor_us_median") for r in rs])
+            entry["monitor_us_max"] = _max([r.get("monitor_us_max") for r in rs])
         for st in ("stage1", "stage2", "stage3"):
             v = np.array(
                 [
@@ -497,6 +557,11 @@ def _mean(values: list[Any]) -> float:
 def _max(values: list[Any]) -> float:
     a = _finite(values)
     return float(a.max()) if a.size else float("nan")
+
+
+def _min(values: list[Any]) -> float:
+    a = _finite(values)
+    return float(a.min()) if a.size else float("nan")
 
 
 def write_tables(out: Path, rows: list[dict[str, Any]], summary: dict[str, Any]) -> None:
@@ -529,4 +594,26 @@ def write_tables(out: Path, rows: list[dict[str, Any]], summary: dict[str, Any])
             f"{e.get('false_completion', 0)} | "
             f"{'; '.join(f'{k} ×{v}' for k, v in e['failures'].items()) or '—'} |"
         )
+    mon = [
+        (s, e)
+        for s, e in summary.items()
+        if not s.startswith("_") and "monitor_agreement_mean" in e
+    ]
+    if mon:
+        lines += [
+            "",
+            "The contact-state monitor in the loop (`--monitor`), scored every 5th step against "
+            "the simulator's label:",
+            "",
+            "| set | agreement mean (worst episode) | steps outside the stage's states "
+            "| per-step cost median / max [µs] |",
+            "|---|---|---|---|",
+        ]
+        for s, e in mon:
+            lines.append(
+                f"| {s} | {100 * e['monitor_agreement_mean']:.1f} % "
+                f"({100 * e['monitor_agreement_min']:.1f} %) | "
+                f"{100 * e['monitor_stage_conflict_mean']:.1f} % | "
+                f"{e['monitor_us_median']:.0f} / {e['monitor_us_max']:.0f} |"
+            )
     (out / "pipeline.md").write_text("\n".join(lines) + "\n", encoding="utf-8")

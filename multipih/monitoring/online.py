@@ -38,6 +38,21 @@ from multipih.monitoring.labels import STATE_NAMES, ContactState
 from multipih.sim.types import Observation
 
 N_STATES = len(STATE_NAMES)
+#: the packaged monitors (``<set>.npz``, from ``multipih experiment monitoring``)
+MONITORS = Path(__file__).resolve().parent.parent / "data" / "monitors"
+
+
+def packaged_monitor(set_name: str, root: Path = MONITORS) -> Path:
+    """The packaged monitor file of a set, or a ConfigError saying there is none."""
+    path = Path(root) / f"{set_name}.npz"
+    if not path.is_file():
+        have = sorted(p.stem for p in Path(root).glob("*.npz")) if Path(root).is_dir() else []
+        raise ConfigError(
+            f"monitor: expected a packaged monitor for set {set_name!r} (one of "
+            f"{', '.join(have) or 'none'}), got none; train one with `multipih experiment "
+            "monitoring` and pass its monitor_<set>.npz"
+        )
+    return path
 
 
 @dataclass(frozen=True)
