@@ -20,6 +20,11 @@ position by the most the tolerances can put them outward, so they land *in* thei
   face around the landing point at a constant press, ending at the first **drop** along the
   axis (or a block).
 
+The in-plane paths are small classes of their own, shared with seed 004's conventional baselines
+(:mod:`multipih.control.baseline`): :class:`SpiralPath` (the Archimedean spiral) and
+:class:`RandomPath` (seeded uniform random waypoints). Each is advanced by arc length and returns
+the new position in the plane.
+
 Every decision is made from measurements: the F/T reading (press along the axis, lateral
 force) and the robot's own pose (height along the nominal hole axis, travel). The search has a
 time budget and a travel limit from the belief (:class:`Stage1Prior`); running out of either
@@ -151,6 +156,87 @@ class SearchConfig:
             check_positive("budget_s", self.budget_s)
 
 
+class SpiralPath:
+    """An Archimedean spiral r = b·φ around the origin, b = pitch / 2π, walked by arc length.
+
+    Every point of the plane within the swept disc lies within half a pitch of the path.
+
+    Args:
+        pitch_m: the distance between two turns [m].
+    """
+
+    def __init__(self, pitch_m: float) -> None:
+        self.pitch_m = check_positive("pitch_m", pitch_m)
+        self.reset()
+
+    def reset(self) -> None:
+        self.phi_rad = 0.0
+        self.length_m = 0.0
+
+    @property
+    def radius_m(self) -> float:
+        """The spiral's radius at the current point [m]."""
+        return self.pitch_m / (2.0 * math.pi) * self.phi_rad
+
+    def advance(self, ds_m: float) -> np.ndarray:
+        """Walk ``ds_m`` further along the spiral; returns the new (x, y) [m]."""
+        b = self.pitch_m / (2.0 * math.pi)
+        r = b * self.phi_rad
+        self.phi_rad += ds_m / math.hypot(r, b) if r > 0.0 or b > 0.0 else 0.0
+        r = b * self.phi_rad
+        self.length_m += ds_m
+        return np.array([r * math.cos(self.phi_rad), r * math.sin(self.phi_rad)])
+
+    @staticmethod
+    def length_to_cover_m(radius_m: float, pitch_m: float) -> float:
+        """The path length that sweeps a disc of ``radius_m``: its area over the pitch [m]."""
+        return math.pi * radius_m * radius_m / pitch_m
+
+
+class RandomPath:
+    """Straight legs between waypoints drawn uniformly in the square ±``half_range_m`` about the
+    origin (seed 004's random search: displacements in the plane from a uniform distribution),
+    walked by arc length. Reproducible: the waypoints come from the generator given.
+
+    Args:
+        half_range_m: the square's half width [m].
+        rng: the generator the waypoints are drawn from (seeded by the caller).
+    """
+
+    def __init__(self, half_range_m: float, rng: np.random.Generator) -> None:
+        self.half_range_m = check_positive("half_range_m", half_range_m)
+        if not isinstance(rng, np.random.Generator):
+            raise ConfigError(f"rng: expected a numpy Generator, got {type(rng).__name__}")
+        self._rng = rng
+        self.reset()
+
+    def reset(self) -> None:
+        self.length_m = 0.0
+        self.legs = 0
+        self._pos = np.zeros(2)
+        self._goal = self._draw()
+
+    def _draw(self) -> np.ndarray:
+        self.legs += 1
+        return self._rng.uniform(-self.half_range_m, self.half_range_m, 2)
+
+    def advance(self, ds_m: float) -> np.ndarray:
+        """Walk ``ds_m`` further (to the next waypoint, then on towards a new one); returns the
+        new (x, y) [m]."""
+        self.length_m += ds_m
+        while ds_m > 1e-15:
+            d = self._goal - self._pos
+            n = float(np.linalg.norm(d))
+            if n <= ds_m:
+                self._pos = self._goal.copy()
+                ds_m -= n
+                self._goal = self._draw()
+            else:
+                self._pos = self._pos + d * (ds_m / n)
+                ds_m = 0.0
+        return self._pos.copy()
+
+
 class TopFaceSearch:
     """The search's state machine; the stage-1 controller runs it from the first contact.
 
@@ -184,7 +270,7 @@ class TopFaceSearch:
         if c.pattern == "spiral":
             # area of a disc that holds the span's box, swept at pitch p: A / p / v
             r = 0.5 * math.hypot(self.max_travel_m, self.prior.span_y_m) + self.pitch_m
-            length = math.pi * r * r / self.pitch_m
+            length = SpiralPath.length_to_cover_m(r, self.pitch_m)
         elif self.weave_m > 0.0:
             length = float(np.sum(np.linalg.norm(np.diff(self._comb, axis=0), axis=1)))
             length += self.weave_m
@@ -205,7 +291,7 @@ class TopFaceSearch:
         self._v_ax = 0.0
         self._h0: float | None = None
         self._pos = np.zeros(2)
-        self._phi = 0.0
+        self._spiral = SpiralPath(self.pitch_m)
         self._leg = 0
         self._ex = np.array([1.0, 0.0, 0.0])
         self._ey = np.array([0.0, 1.0, 0.0])
@@ -235,12 +321,8 @@ class TopFaceSearch:
         """Advance the path by arc length ``ds``; returns the new in-plane position."""
         c = self.config
         if c.pattern == "spiral":
-            b = self.pitch_m / (2.0 * math.pi)
-            r = b * self._phi
-            self._phi += ds / math.hypot(r, b) if r > 0.0 or b > 0.0 else 0.0
-            r = b * self._phi
             self.travel_m += ds
-            return np.array([r * math.cos(self._phi), r * math.sin(self._phi)])
+            return self._spiral.advance(ds)
         if self.weave_m <= 0.0:
             self.travel_m += ds
             return np.array([self.travel_m, 0.0])
