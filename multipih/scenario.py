@@ -249,21 +249,32 @@ class Scenario:
         return math.degrees(self.truth.grasp_tilt_rad)
 
 
-def draw_truth(
-    belief: CellBelief, spread: TruthSpread, rng: np.random.Generator
-) -> InitialDeviation:
-    """The unknowns drawn around the belief (no start pose: see :func:`draw_scenario`)."""
-    th = belief.grasp_tilt_deg + rng.uniform(-spread.tilt_deg, spread.tilt_deg)
-    ex = rng.uniform(-spread.rot_x_deg, spread.rot_x_deg)
-    ez = rng.uniform(-spread.rot_z_deg, spread.rot_z_deg)
+def draw_hole_pose(spread: TruthSpread, rng: np.random.Generator) -> InitialDeviation:
+    """The hole plate's pose error alone, drawn around the nominal (CAD) pose: position
+    U(−a, a) along X_h and Y_h, yaw U(−b, b) about Z_h (through O_h), with a =
+    ``spread.offset_mm``, b = ``spread.yaw_deg``; no grasp error. Seed 004's scenario
+    perturbation, and the hole part of :func:`draw_truth`."""
     off = rng.uniform(-spread.offset_mm, spread.offset_mm, 2) * 1e-3
     yaw = rng.uniform(-spread.yaw_deg, spread.yaw_deg)
     return InitialDeviation(
+        hole_offset_h_m=(float(off[0]), float(off[1]), 0.0),
+        hole_rot_h_rad=(0.0, 0.0, math.radians(yaw)),
+    )
+
+
+def draw_truth(
+    belief: CellBelief, spread: TruthSpread, rng: np.random.Generator
+) -> InitialDeviation:
+    """The unknowns drawn around the belief (no start pose: see :func:`draw_scenario`): the
+    grasp (tilt θ₀ ± δ, out-of-plane errors), then the hole pose (:func:`draw_hole_pose`)."""
+    th = belief.grasp_tilt_deg + rng.uniform(-spread.tilt_deg, spread.tilt_deg)
+    ex = rng.uniform(-spread.rot_x_deg, spread.rot_x_deg)
+    ez = rng.uniform(-spread.rot_z_deg, spread.rot_z_deg)
+    return replace(
+        draw_hole_pose(spread, rng),
         grasp_tilt_rad=math.radians(th),
         grasp_rot_x_rad=math.radians(ex),
         grasp_rot_z_rad=math.radians(ez),
-        hole_offset_h_m=(float(off[0]), float(off[1]), 0.0),
-        hole_rot_h_rad=(0.0, 0.0, math.radians(yaw)),
     )
 
 

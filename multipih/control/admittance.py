@@ -2,18 +2,20 @@
 
 The virtual dynamics, per axis i of (x, y, z, α, β, γ):
 
-    M_i a_i + D_i v_i + K_i x_i = e_i,     e = clip(w - w_des, ±max_wrench_error)
+    M_i a_i + D_i v_i + K_i (x_i − x_d,i) = e_i,     e = clip(w - w_des, ±max_wrench_error)
 
 where ``w`` is the F/T reading (the environment's push on the pegs) and ``w_des`` the wanted
 reading: pressing down with 5 N means ``w_des = (0, 0, +5, 0, 0, 0)``. Moving along the error
 nulls it: too little push from the environment (e < 0) moves the pegs towards it. ``x`` is the
-offset from the pose at reset, in the commanded frame; the command is the increment ``v Δt``
+offset from the pose at reset, in the commanded frame, and ``x_d`` the spring's rest offset
+(:meth:`AdmittanceController.set_rest`; zero unless set: seed 004's eq. (6) moves it along a
+trajectory); the command is the increment ``v Δt``
 (rotations about {p̄}'s axes through O_p̄; a controller that wants another pivot maps the
 velocity itself, see :mod:`multipih.control.contact_adjustment`).
 
 Integration is semi-implicit Euler (velocity first, then position with the new velocity):
 
-    v⁺ = v + Δt (e − D v − K x) / M,    x⁺ = x + Δt v⁺.
+    v⁺ = v + Δt (e − D v − K (x − x_d)) / M,    x⁺ = x + Δt v⁺.
 
 Per axis it is stable exactly when ``0 < (D/M) Δt < 2`` and ``(K/M) Δt² < 4 − 2 (D/M) Δt``
 (Jury's test on its 2×2 update matrix, whose determinant is 1 − (D/M) Δt);
@@ -202,11 +204,18 @@ class AdmittanceController(Controller):
         self.wrench_des = np.array(c.wrench_des, dtype=float)
         self.x = np.zeros(6)
         self.v = np.zeros(6)
+        self.x_rest = np.zeros(6)
 
     def reset(self, obs: Observation | None = None) -> None:
         """Zero the virtual state (the pose now is the spring's rest pose); keeps wrench_des."""
         self.x = np.zeros(6)
         self.v = np.zeros(6)
+        self.x_rest = np.zeros(6)
+
+    def set_rest(self, x_rest: np.ndarray) -> None:
+        """Move the spring's rest offset x_d (from the pose at reset, in the commanded frame)
+        [m, rad] (a scalar or 6 values): the desired motion of seed 004's eq. (6)."""
+        self.x_rest = as_vector("x_rest", x_rest, 6).copy()
 
     def set_wrench_des(self, wrench_des: np.ndarray) -> None:
         """Change the wanted reading [N, N·m] (a scalar or 6 values)."""
@@ -239,7 +248,7 @@ class AdmittanceController(Controller):
             raise SensorError(f"wrench: expected finite values, got {w.tolist()}")
         dt = self.config.dt_s
         e = np.clip(w - self.wrench_des, -self._emax, self._emax)
-        a = (e - self._D * self.v - self._K * self.x) / self._M
+        a = (e - self._D * self.v - self._K * (self.x - self.x_rest)) / self._M
         self.v = np.clip(self.v + dt * a, -self._vmax, self._vmax)
         self.x = self.x + dt * self.v
         return self.v.copy()
