@@ -20,8 +20,8 @@ from multipih.geometry import (
 from tests.conftest import small_set
 
 
-def test_builtin_sets_are_the_papers_table_one() -> None:
-    assert builtin_set_names() == ["Q1", "Q2", "Q3"]
+def test_builtin_sets_are_the_papers_table_one_and_a_tht_part() -> None:
+    assert builtin_set_names() == ["Q1", "Q2", "Q3", "THT4"]
     q1, q2, q3 = (load_set(n) for n in ("Q1", "Q2", "Q3"))
     assert (q1.n_pegs, q2.n_pegs, q3.n_pegs) == (7, 6, 7)
     assert (q1.peg_diameter_mm, q1.hole_diameter_mm, q1.peg_length_mm) == (13.95, 14.01, 40.0)
@@ -134,3 +134,27 @@ def test_every_other_peg_lies_inside_the_hull_edge(name: str) -> None:
     R = ep.R_b_p
     np.testing.assert_allclose(R.T @ R, np.eye(3), atol=1e-12)
     assert np.linalg.det(R) == pytest.approx(1.0)
+
+
+def test_tht4_is_a_four_lead_part_through_a_board() -> None:
+    tht = load_set("THT4")
+    assert tht.n_pegs == 4 and tht.through_holes
+    assert 0.6 <= tht.peg_diameter_mm <= 1.0
+    assert 0.1 <= tht.radial_clearance_mm <= 0.2
+    assert tht.hole_depth_mm == 1.6 < tht.peg_length_mm  # leads longer than the board is thick
+    xy = np.asarray(tht.layout_mm)
+    d = np.linalg.norm(xy[:, None] - xy[None], axis=-1)
+    nearest = np.sort(d, axis=1)[:, 1]
+    assert nearest.max() - nearest.min() > 0.5  # not a regular pattern
+
+
+def test_through_holes_let_the_pegs_be_longer_than_the_holes_are_deep(tmp_path) -> None:
+    with pytest.raises(SpecError, match=r"hole_depth_mm: expected a value >= peg_length_mm"):
+        small_set(hole_depth_mm=2.0)
+    board = small_set(hole_depth_mm=2.0, through_holes=True)
+    path = tmp_path / "board.toml"
+    board.save(path)
+    assert PegHoleSet.load(path) == board  # written and read back with the flag
+    assert "through_holes" not in small_set().to_toml()  # blind: the default, not written
+    with pytest.raises(SpecError, match=r"through_holes: expected true or false, got 1"):
+        small_set(through_holes=1)

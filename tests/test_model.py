@@ -97,3 +97,41 @@ def test_bad_scene_config_is_refused() -> None:
         SceneConfig(drive="kuka")
     with pytest.raises(ConfigError, match="n_segments: expected an integer in"):
         SceneConfig(n_segments=4)
+
+
+def test_a_board_is_solid_between_its_through_holes_and_open_in_them() -> None:
+    """THT4: the quadtree tiles and the rings cover the board's top face everywhere outside the
+    holes (a lead landing millimetres beside its hole finds the board), no tile reaches into a
+    hole, and there is no hole bottom."""
+    from multipih.model.scene import board_tiles
+
+    spec = load_set("THT4")
+    R = spec.hole_radius_m
+    rings = ring_boxes(spec, 24, 0.01)
+    tiles = board_tiles(spec, rings)
+    centres = np.array([c for c, _ in tiles])
+    halves = np.array([h for _, h in tiles])
+    # no tile reaches into a hole
+    for xy in spec.layout_m:
+        gap = np.maximum(np.abs(centres - xy) - halves[:, None], 0.0)
+        assert np.hypot(gap[:, 0], gap[:, 1]).min() >= R
+    # every point of the board outside the (polygonal) holes is under a tile or a ring box
+    rho = spec.hole_plate_radius_mm / 1000.0
+    g = np.linspace(-rho, rho, 201)
+    P = np.stack(np.meshgrid(g, g), axis=-1).reshape(-1, 2)
+    P = P[np.linalg.norm(P, axis=1) < rho - 1e-3]
+    poly = R / math.cos(math.pi / 24)  # the rings' inner polygon reaches this far at its corners
+    P = P[np.linalg.norm(P[:, None] - spec.layout_m[None], axis=-1).min(axis=1) > poly]
+    covered = np.zeros(len(P), dtype=bool)
+    for c, h in tiles:
+        covered |= np.all(np.abs(P - c) <= h + 1e-12, axis=1)
+    for boxes in rings:
+        for centre, a, hr, ht in boxes:
+            d = P - centre
+            u = math.cos(a) * d[:, 0] + math.sin(a) * d[:, 1]
+            v = -math.sin(a) * d[:, 0] + math.cos(a) * d[:, 1]
+            covered |= (np.abs(u) <= hr + 1e-12) & (np.abs(v) <= ht + 1e-12)
+    assert covered.all(), P[~covered][:5]
+    model, _ = build_model(spec, SceneConfig(drive="wrist"))
+    assert mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, "hole_bottom") < 0
+    assert mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, "hole_board0") >= 0

@@ -4,10 +4,16 @@ Checks (each measured from the simulator state, with an ideal sensor so the phys
 not the noise model):
 
 1. aligned insertion at 5 mm/s (lateral admittance, rotations held) reaches full depth;
-2. a 3° and a 10° grasp tilt, pressed down with 5 N, stay out: the hull pegs enter < 5 mm;
+2. a 3° and a 10° grasp tilt, pressed down with 5 N, stay out: the hull pegs enter < 5 mm
+   (blind holes). Through holes in a thin board (``through_holes``, e.g. THT4) let a tilted
+   lead through up to a much larger angle, so there the check is the geometry's both ways
+   (:func:`tilt_checks`): at 3° the hull leads pass through the board (depth > h) when
+   d cos θ + h sin θ plus the layout's stretch stays within D, and at the first whole degree at which a lead wedges in the board's upper half
+   ((D − d cos θ) / sin θ ≤ h/2) stays in the board (depth < h);
 3. the deepest penetration over all runs stays <= 1/3 of the radial clearance;
 4. the apparent friction |f_z| / |f_x| while the pegs slide down pressed on the walls with 5 N
-   is within ±5 % of the spec's μ;
+   is within ±5 % of the spec's μ (through holes: from just below the board, slower, so the
+   leads stay in the board and the body off it);
 5. a static two-peg press at 20° and 30° (5 N down, 15 N outward): the F/T reading equals the
    sum of the contact forces on the peg plate within 1 %, and its moment about O_p̄ (the point
    the reading is expressed about, in {p̄}) equals the contact forces' moment about O_p̄ within
@@ -27,7 +33,7 @@ import mujoco
 import numpy as np
 
 from multipih.control.admittance import AdmittanceController, force_tracking_config
-from multipih.geometry import PegHoleSet
+from multipih.geometry import PegHoleSet, equivalent_plane
 from multipih.geometry.transforms import inv_T
 from multipih.model import SceneConfig
 from multipih.model import scene as sc
@@ -111,6 +117,43 @@ class _Runner:
         return obs
 
 
+@dataclass(frozen=True)
+class TiltCheck:
+    """One grasp tilt of check 2 and what the geometry says it does.
+
+    Attributes:
+        deg: the tilt [deg].
+        passes: ``True``: the hull pegs must get deeper than ``limit_m`` (through the board);
+            ``False``: they must stay above it.
+        limit_m: that depth [m].
+    """
+
+    deg: float
+    passes: bool
+    limit_m: float
+
+
+def tilt_checks(peg_set: PegHoleSet) -> list[TiltCheck]:
+    """Check 2's tilts: blind holes 3° and 10°, staying above 5 mm; through holes (a board of
+    thickness h) 3° passing through where the geometry lets it and the first whole degree at
+    which a lead wedges in the board's upper half, staying in the board."""
+    if not peg_set.through_holes:
+        return [TiltCheck(3.0, False, 0.005), TiltCheck(10.0, False, 0.005)]
+    d, D, h = (2.0 * peg_set.peg_radius_m, 2.0 * peg_set.hole_radius_m, peg_set.hole_depth_m)
+    ep_x = np.abs(equivalent_plane(peg_set).layout_p_m(peg_set)[:, 0]).max()
+    out = []
+    th = math.radians(3.0)
+    # the lead's width across the board, and how far the tilt stretches the pattern (x / cos θ)
+    if d * math.cos(th) + h * math.sin(th) + ep_x * (1.0 / math.cos(th) - 1.0) <= D:
+        out.append(TiltCheck(3.0, True, h))
+    for deg in range(1, 80):
+        th = math.radians(deg)
+        if (D - d * math.cos(th)) / math.sin(th) <= h / 2:
+            out.append(TiltCheck(float(deg), False, h))
+            break
+    return out
+
+
 def _adm(
     dt: float, wrench_des: tuple[float, ...], d_lin: float = 500.0, v_lin: float = 0.001
 ) -> AdmittanceController:
@@ -190,7 +233,8 @@ def validate(peg_set: PegHoleSet, drive: str = "ur5e", n_segments: int = 24) -> 
 
     # 2. tilted grasps pressed down with 5 N
     tilt_depth = {}
-    for deg in (3.0, 10.0):
+    for chk in tilt_checks(peg_set):
+        deg = chk.deg
         th = math.radians(deg)
         adm = _adm(dt, (0.0, 0.0, 5.0, 0.0, 0.0, 0.0))
         # tips centred over their holes, 1 mm above the plate
@@ -200,13 +244,19 @@ def validate(peg_set: PegHoleSet, drive: str = "ur5e", n_segments: int = 24) -> 
             l * math.cos(th) + peg_set.peg_radius_m * math.sin(th) + 0.001,
         )
         run.run(InitialDeviation(grasp_tilt_rad=th, start_h_m=start), adm, 5.0)
-        tilt_depth[deg] = float(sim.ground_truth().peg_depth_m[pair].max())
+        hull = sim.ground_truth().peg_depth_m[pair]
+        if chk.passes:
+            tilt_depth[deg] = float(hull.min())
+            limit, ok = f"> {chk.limit_m * 1e3:.1f}", tilt_depth[deg] > chk.limit_m
+        else:
+            tilt_depth[deg] = float(hull.max())
+            limit, ok = f"< {chk.limit_m * 1e3:.1f}", tilt_depth[deg] < chk.limit_m
         rep.rows.append(
             CheckRow(
                 f"{deg:.0f}° tilt hull-peg depth [mm]",
                 f"{tilt_depth[deg] * 1e3:.2f}",
-                "< 5.0",
-                tilt_depth[deg] < 0.005,
+                limit,
+                ok,
             )
         )
 
@@ -214,7 +264,11 @@ def validate(peg_set: PegHoleSet, drive: str = "ur5e", n_segments: int = 24) -> 
     mu = peg_set.friction
     adm = _adm(dt, (-5.0, 0.0, 0.0, 0.0, 0.0, 0.0))
     adm_zero_z = np.array([1.0, 1.0, 0.0, 0.0, 0.0, 0.0])
-    slide = np.array([0.0, 0.0, -0.002 * dt, 0.0, 0.0, 0.0])
+    # blind: from half depth at 2 mm/s; through: from just below the board, slow enough that
+    # the body stays 0.3 mm off the board over the 1.2 s
+    start_depth = peg_set.hole_depth_m + 1e-4 if peg_set.through_holes else l / 2
+    v_slide = min(0.002, (l - start_depth - 3e-4) / 1.2)
+    slide = np.array([0.0, 0.0, -v_slide * dt, 0.0, 0.0, 0.0])
     samples: list[np.ndarray] = []
     t_press = 0.6
 
@@ -231,7 +285,7 @@ def validate(peg_set: PegHoleSet, drive: str = "ur5e", n_segments: int = 24) -> 
 
     adm_x = _XOnly(adm.config)
     run.run(
-        InitialDeviation(start_h_m=(0.0, 0.0, l / 2)),
+        InitialDeviation(start_h_m=(0.0, 0.0, l - start_depth)),
         adm_x,
         t_press + 1.2,
         extra=sliding,
@@ -326,8 +380,7 @@ def validate(peg_set: PegHoleSet, drive: str = "ur5e", n_segments: int = 24) -> 
             "set": peg_set.name,
             "drive": drive,
             "aligned_depth_mm": depth_aligned * 1e3,
-            "tilt3_depth_mm": tilt_depth[3.0] * 1e3,
-            "tilt10_depth_mm": tilt_depth[10.0] * 1e3,
+            **{f"tilt{deg:.0f}_depth_mm": v * 1e3 for deg, v in tilt_depth.items()},
             "max_penetration_um": run.max_pen * 1e6,
             "clearance_um": clearance_m * 1e6,
             "apparent_mu": apparent_mu,

@@ -46,7 +46,8 @@ class PegHoleSet:
         hole_diameter_mm: hole diameter D [mm], D > d.
         peg_length_mm: peg length l [mm] (from the peg plate's bottom face to the tip).
         hole_depth_mm: hole depth [mm]; at least the peg length, so a full insertion seats the
-            plates.
+            plates — unless ``through_holes``: then it is the board's thickness, and the pegs
+            (leads) may be longer than it.
         layout_mm: peg centres on the peg plate, ``((x, y), ...)`` [mm]; holes use the same layout.
         peg_plate_radius_mm: radius of the peg plate disc [mm].
         peg_plate_thickness_mm: thickness of the peg plate disc [mm].
@@ -59,6 +60,10 @@ class PegHoleSet:
         hull_pair: optional explicit choice of the constrained-state pair (two peg indices that are
             adjacent vertices of the layout's convex hull); ``None`` picks one (see
             :func:`multipih.geometry.derived.hull_pair`).
+        through_holes: the hole plate is a board with holes through it (a PCB): no hole
+            bottom, the pegs pass through, and a full insertion (every peg at depth ≥ l) seats
+            the peg plate (the component's body) on the board. The board is solid between the
+            holes (:mod:`multipih.model.scene`). Default ``False``: blind holes.
     """
 
     name: str
@@ -76,6 +81,7 @@ class PegHoleSet:
     material: str = ""
     description: str = ""
     hull_pair: tuple[int, int] | None = field(default=None)
+    through_holes: bool = False
 
     def __post_init__(self) -> None:
         if not isinstance(self.name, str) or not self.name.strip():
@@ -109,10 +115,13 @@ class PegHoleSet:
                 f"peg_diameter_mm: expected a value < hole_diameter_mm = {D} (a peg must fit its "
                 f"hole), got {d}"
             )
-        if self.hole_depth_mm < self.peg_length_mm:
+        if not isinstance(self.through_holes, bool):
+            raise SpecError(f"through_holes: expected true or false, got {self.through_holes!r}")
+        if not self.through_holes and self.hole_depth_mm < self.peg_length_mm:
             raise SpecError(
                 f"hole_depth_mm: expected a value >= peg_length_mm = {self.peg_length_mm}, "
-                f"got {self.hole_depth_mm}"
+                f"got {self.hole_depth_mm} (blind holes; through_holes = true makes it a board's "
+                "thickness)"
             )
         if chamfer >= self.hole_depth_mm / 2:
             raise SpecError(
@@ -287,6 +296,8 @@ class PegHoleSet:
                 if v is None:
                     continue
                 v = list(v)
+            elif f.name == "through_holes" and not v:
+                continue  # the default: blind holes (older spec files have no such key)
             out[f.name] = v
         return out
 
@@ -329,7 +340,8 @@ def builtin_set_names() -> list[str]:
 
 
 def load_set(name_or_path: str | Path) -> PegHoleSet:
-    """A built-in set by name (``"Q1"``, ``"Q2"``, ``"Q3"``) or a spec from a TOML path."""
+    """A built-in set by name (``"Q1"``, ``"Q2"``, ``"Q3"``, ``"THT4"``) or a spec from a TOML
+    path."""
     s = str(name_or_path)
     builtin = _BUILTIN / f"{s}.toml"
     if builtin.is_file():

@@ -10,6 +10,11 @@ Collision filtering (contype/conaffinity bits):
 - bit 2: the peg plate disc (contype 2) against a plain top surface of the hole plate
   (conaffinity 2) that the pegs do not see. The disc seats on one flat geom instead of hundreds
   of ring-top contacts, which is the seated case's cost (SIMNOTES).
+
+A set with ``through_holes`` (a board, e.g. THT4) has no hole bottom, and its board is solid
+between the holes: the ring boxes of close holes are thin (they must not intrude into a
+neighbour), so a lead landing millimetres beside its hole would find no top face. Boxes from a
+quadtree cover the board's top face outside the rings (:func:`board_tiles`), the pegs' bit 1.
 """
 
 from __future__ import annotations
@@ -256,6 +261,44 @@ def _check_own_hole_clear(
                 )
 
 
+def board_tiles(
+    peg_set: PegHoleSet, rings: list[list[tuple[np.ndarray, float, float, float]]]
+) -> list[tuple[np.ndarray, float]]:
+    """Square boxes covering the board's top face outside the hole rings, as (centre_xy,
+    half_side) [m] in the hole plate frame: a quadtree over the plate's square, a square kept
+    when it stays at least R + t_k/2 from every hole k's axis (t_k its ring's radial
+    thickness), split while larger than min_k t_k / (2√2) otherwise, and dropped below that
+    size — what is dropped lies within R + t_k of a hole's axis, on its ring. Squares whose
+    centre is beyond the plate's radius are left out.
+    """
+    R = peg_set.hole_radius_m
+    xy = peg_set.layout_m
+    t = np.array([2.0 * boxes[0][2] for boxes in rings])
+    keep_out = R + 0.5 * t
+    s_min = float(t.min()) / (2.0 * math.sqrt(2.0))
+    rho = peg_set.hole_plate_radius_mm / 1000.0
+    out: list[tuple[np.ndarray, float]] = []
+    todo = [(np.zeros(2), rho)]
+    while todo:
+        c, h = todo.pop()
+        if float(np.linalg.norm(c)) > rho + h * math.sqrt(2.0):
+            continue  # wholly off the plate
+        d = np.maximum(np.abs(xy - c) - h, 0.0)
+        clear = bool(np.all(np.hypot(d[:, 0], d[:, 1]) >= keep_out))
+        if clear:
+            if float(np.linalg.norm(c)) <= rho:
+                out.append((c, h))
+            elif h > s_min:  # straddles the plate's rim: refine it
+                todo.extend((c + h / 2 * np.array(q), h / 2) for q in _QUADS)
+            continue
+        if 2.0 * h > s_min:
+            todo.extend((c + h / 2 * np.array(q), h / 2) for q in _QUADS)
+    return sorted(out, key=lambda b: (round(float(b[0][0]), 9), round(float(b[0][1]), 9)))
+
+
+_QUADS = ((-1.0, -1.0), (1.0, -1.0), (-1.0, 1.0), (1.0, 1.0))
+
+
 def _add_hole_plate(
     spec: mujoco.MjSpec, peg_set: PegHoleSet, config: SceneConfig, info: SceneInfo
 ) -> None:
@@ -303,17 +346,30 @@ def _add_hole_plate(
                     )
                     g.contype, g.conaffinity = 0, _CONAFF_RING
                     phys.contact_geom(g, mu)
-    # hole bottom
-    base_t = 0.01
-    g = body.add_geom(
-        name="hole_bottom",
-        type=mujoco.mjtGeom.mjGEOM_CYLINDER,
-        size=[peg_set.hole_plate_radius_mm / 1000.0, base_t / 2, 0.0],
-        pos=[0.0, 0.0, -depth - base_t / 2],
-        rgba=[0.5, 0.52, 0.56, 1.0],
-    )
-    g.contype, g.conaffinity = 0, _CONAFF_RING
-    phys.contact_geom(g, mu)
+    if peg_set.through_holes:
+        # a board: solid between the holes, nothing under them
+        for i, (c, h) in enumerate(board_tiles(peg_set, rings)):
+            g = body.add_geom(
+                name=f"hole_board{i}",
+                type=mujoco.mjtGeom.mjGEOM_BOX,
+                size=[h, h, depth / 2],
+                pos=[float(c[0]), float(c[1]), -depth / 2],
+                rgba=[0.22, 0.45, 0.25, 1.0],
+            )
+            g.contype, g.conaffinity = 0, _CONAFF_RING
+            phys.contact_geom(g, mu)
+    else:
+        # hole bottom
+        base_t = 0.01
+        g = body.add_geom(
+            name="hole_bottom",
+            type=mujoco.mjtGeom.mjGEOM_CYLINDER,
+            size=[peg_set.hole_plate_radius_mm / 1000.0, base_t / 2, 0.0],
+            pos=[0.0, 0.0, -depth - base_t / 2],
+            rgba=[0.5, 0.52, 0.56, 1.0],
+        )
+        g.contype, g.conaffinity = 0, _CONAFF_RING
+        phys.contact_geom(g, mu)
     # a flat top surface only the peg plate disc collides with (invisible: group 3)
     g = body.add_geom(
         name="hole_top_surface",
