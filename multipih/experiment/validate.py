@@ -8,8 +8,9 @@ not the noise model):
    (blind holes). Through holes in a thin board (``through_holes``, e.g. THT4) let a tilted
    lead through up to a much larger angle, so there the check is the geometry's both ways
    (:func:`tilt_checks`): at 3° the hull leads pass through the board (depth > h) when
-   d cos θ + h sin θ plus the layout's stretch stays within D, and at the first whole degree at which a lead wedges in the board's upper half
-   ((D − d cos θ) / sin θ ≤ h/2) stays in the board (depth < h);
+   d cos θ + h sin θ plus the layout's stretch stays within D, and at the first whole degree
+   at which a lead wedges in the board's upper half ((D − d cos θ) / sin θ ≤ h/2) they stay in
+   the board (depth < h);
 3. the deepest penetration over all runs stays <= 1/3 of the radial clearance;
 4. the apparent friction |f_z| / |f_x| while the pegs slide down pressed on the walls with 5 N
    is within ±5 % of the spec's μ (through holes: from just below the board, slower, so the
