@@ -29,7 +29,7 @@ from multipih.exceptions import ConfigError
 from multipih.geometry import PegHoleSet, load_set
 from multipih.model import SceneConfig
 from multipih.scenario import SEED004_SCENARIOS, TruthSpread, draw_hole_pose
-from multipih.sim import SensorConfig, Sim, SimConfig
+from multipih.sim import InitialDeviation, SensorConfig, Sim, SimConfig
 
 #: the baselines' simulator: the episode ends at full depth (the truth test); the 120 s limit is
 #: a backstop behind the controller's own budget
@@ -147,6 +147,22 @@ def run_baseline_episode(
         draw_hole_pose(spread, rng), start_h_m=(0.0, 0.0, spec.peg_length_m + START_GAP_M)
     )
     ctrl = make_baseline(sim, method, position_tol_mm=a_mm, seed=seed, **overrides)
+    row = run_baseline(sim, ctrl, truth, seed)
+    row.update(
+        {
+            "scenario": scenario if isinstance(scenario, str) else f"pos{a_mm:g}rot{b_deg:g}",
+            "offset_tol_mm": a_mm,
+            "yaw_tol_deg": b_deg,
+        }
+    )
+    return row
+
+
+def run_baseline(
+    sim: Sim, ctrl: BaselineController, truth: InitialDeviation, seed: int
+) -> dict[str, Any]:
+    """Run one baseline episode from ``truth`` (the simulator's reset) to its end; its row."""
+    method = ctrl.config.method
     t0 = time.perf_counter()
     obs = sim.reset(seed, truth)
     ctrl.reset(obs)
@@ -170,11 +186,8 @@ def run_baseline_episode(
     else:
         reason = f"{out.kind.value}: {out.message}"
     return {
-        "set": spec.name,
+        "set": sim.peg_set.name,
         "method": method,
-        "scenario": scenario if isinstance(scenario, str) else f"pos{a_mm:g}rot{b_deg:g}",
-        "offset_tol_mm": a_mm,
-        "yaw_tol_deg": b_deg,
         "seed": seed,
         "drive": sim.setup.scene.drive,
         "success": success,
