@@ -195,6 +195,13 @@ def test_a_baseline_sees_only_the_belief(tht_sim: Sim) -> None:
     assert a["yaw_deg"] == 0.0
     assert {**a["config"], "seed": 0} == {**b["config"], "seed": 0}  # the seed: random's only
     assert not a["success"] and a["failure_reason"]  # recorded, never silent
+    # the random search's waypoints and the truth come from one seed, not from one stream (the
+    # first waypoint was once the drawn hole offset, and random search found ±5 mm in 1 s)
+    r = make_baseline(tht_sim, "random", position_tol_mm=5.0, seed=1)
+    r.reset(tht_sim.reset(1, _start(tht_sim)))
+    assert isinstance(r._path, RandomPath)
+    first = r._path._goal  # the first waypoint
+    assert np.linalg.norm(first * 1e3 - [a["offset_x_mm"], a["offset_y_mm"]]) > 0.5
     c1 = make_baseline(tht_sim, "spiral", position_tol_mm=5.0)
     assert isinstance(c1, BaselineController)
     np.testing.assert_array_equal(c1.prior.T_world_h, tht_sim.info.T_world_h)

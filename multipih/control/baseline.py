@@ -55,6 +55,9 @@ from multipih.exceptions import ConfigError
 from multipih.sim.types import Observation, PoseIncrement
 
 METHODS = ("straight_down", "random", "spiral")
+#: the random search draws from ``default_rng([seed, this])``, a stream apart from
+#: ``default_rng(seed)`` (the experiments draw the truth and the sensor noise from that)
+_RANDOM_SEARCH_STREAM = 40_017
 
 
 def seed004_admittance(dt_s: float = 0.002) -> AdmittanceConfig:
@@ -135,7 +138,8 @@ class BaselineConfig:
         catch_wait_s: a catch without a drop within this resumes the search [s].
         seated_tol_m: the completion claim: O_p̄ at most this above its seated height [m].
         budget_s: the time budget from reset [s].
-        seed: the random search's seed.
+        seed: the random search's seed (its waypoints come from ``default_rng([seed, 40017])``,
+            independent of anything drawn from ``default_rng(seed)``).
     """
 
     method: str = "spiral"
@@ -286,7 +290,10 @@ class BaselineController(Controller):
         if c.method == "spiral":
             self._path = SpiralPath(self.pitch_m)
         elif c.method == "random":
-            self._path = RandomPath(c.search_half_range_m, np.random.default_rng(c.seed))
+            # a stream of its own: a truth drawn with default_rng(seed) and the waypoints must not
+            # share one (they did: the first waypoint was the drawn hole offset)
+            rng = np.random.default_rng([c.seed, _RANDOM_SEARCH_STREAM])
+            self._path = RandomPath(c.search_half_range_m, rng)
 
     @property
     def done(self) -> bool:
