@@ -2,6 +2,13 @@
 
 from multipih.control.admittance import AdmittanceConfig, AdmittanceController
 from multipih.control.base import Controller
+from multipih.control.baseline import (
+    BaselineConfig,
+    BaselineController,
+    BaselinePrior,
+    BaselineStatus,
+    seed004_admittance,
+)
 from multipih.control.contact_adjustment import (
     ContactAdjustmentConfig,
     ContactAdjustmentController,
@@ -13,6 +20,10 @@ __all__ = [
     "METHODS",
     "AdmittanceConfig",
     "AdmittanceController",
+    "BaselineConfig",
+    "BaselineController",
+    "BaselinePrior",
+    "BaselineStatus",
     "ContactAdjustmentConfig",
     "ContactAdjustmentController",
     "Controller",
@@ -20,4 +31,5 @@ __all__ = [
     "InsertionController",
     "InsertionLog",
     "Phase",
+    "seed004_admittance",
 ]
