@@ -4,7 +4,7 @@ A smoke measurement, not an experiment: ``--episodes`` per method, set and scena
 seeds ``--seed`` + i, one process. Each cell prints as it finishes, then the table.
 
     python experiments/baselines_smoke.py [--sets THT4 Q1] [--episodes 10] [--drive ur5e]
-        [--drive-Q1 wrist]
+        [--drive-Q1 wrist] [--methods spiral] [--scenarios none pos2]
 """
 
 from __future__ import annotations
@@ -26,6 +26,8 @@ def main(argv: list[str] | None = None) -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
     ap.add_argument("--sets", nargs="+", default=["THT4", "Q1"])
     ap.add_argument("--episodes", type=int, default=10)
+    ap.add_argument("--methods", nargs="+", default=list(METHODS), choices=METHODS)
+    ap.add_argument("--scenarios", nargs="+", default=list(SCENARIOS), choices=SCENARIOS)
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--drive", default="ur5e", choices=["ur5e", "wrist"])
     ap.add_argument("--drive-Q1", default=None, choices=["ur5e", "wrist"], help="Q1's drive")
@@ -36,8 +38,8 @@ def main(argv: list[str] | None = None) -> None:
     t0 = time.perf_counter()
     for s in args.sets:
         drive = args.drive_Q1 if (s == "Q1" and args.drive_Q1) else args.drive
-        for m in METHODS:
-            for scn in SCENARIOS:
+        for m in args.methods:
+            for scn in args.scenarios:
                 cell = []
                 for i in range(args.episodes):
                     r = run_baseline_episode(s, m, scn, args.seed + i, drive=drive)
@@ -60,12 +62,12 @@ def main(argv: list[str] | None = None) -> None:
                     flush=True,
                 )
     print()
-    print("| set | method | " + " | ".join(LABELS[k] for k in SCENARIOS) + " |")
-    print("|---|---|" + "---|" * len(SCENARIOS))
+    print("| set | method | " + " | ".join(LABELS[k] for k in args.scenarios) + " |")
+    print("|---|---|" + "---|" * len(args.scenarios))
     for s in args.sets:
-        for m in METHODS:
+        for m in args.methods:
             cells = []
-            for scn in SCENARIOS:
+            for scn in args.scenarios:
                 c = [r for r in rows if r["set"] == s and r["method"] == m and r["scenario"] == scn]
                 ok = [r["assembly_time_s"] for r in c if r["success"]]
                 t = f"{sum(ok) / len(ok):.2f} s" if ok else "—"
