@@ -11,10 +11,20 @@ import threading
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
+import mujoco
 import numpy as np
 
+from multipih.exceptions import ConfigError
 from multipih.experiment.episode import Episode
-from multipih.viewer.scene import SceneModel
+from multipih.viewer.scene import (
+    FREE,
+    HOLE_PLATE,
+    IN_HOLE,
+    PEG_PLATE,
+    SEATED,
+    TOUCHING,
+    SceneModel,
+)
 
 if TYPE_CHECKING:  # pragma: no cover
     import viser
@@ -22,9 +32,39 @@ if TYPE_CHECKING:  # pragma: no cover
 FORCE_RGB = (220, 40, 40)
 MOMENT_RGB = (150, 60, 210)
 CONTACT_RGB = (20, 150, 240)
+GHOST_RGB = (60, 200, 90)
+GHOST_OPACITY = 0.35
 ARM_PREFIX = "ur5e_"
 XRAY_BODIES = ("tool", "ur5e_flange")  # drawn see-through: the sensor and {p̄} are inside
 XRAY_OPACITY = 0.3
+HOLE_XRAY_OPACITY = 0.25
+#: a peg's colour per state (free keeps the peg's own colour: orange the hull pair, yellow others)
+PEG_STATE_RGB: dict[int, tuple[int, int, int] | None] = {
+    FREE: None,
+    TOUCHING: (225, 40, 170),
+    IN_HOLE: (20, 200, 210),
+    SEATED: (40, 185, 70),
+}
+# arrow lengths grow with the square root of the magnitude, so 0.5 N and 50 N both read
+FORCE_SCALE_M_PER_SQRT_N = 0.008  # 1 N: 8 mm, 25 N: 40 mm
+MOMENT_SCALE_M_PER_SQRT_NM = 0.04  # 0.1 N·m: 13 mm, 1 N·m: 40 mm
+CONTACT_SCALE_M_PER_SQRT_N = 0.003  # 1 N: 3 mm, 25 N: 15 mm
+CONTACT_MAX_M = 0.02  # no contact arrow longer than 20 mm
+WRENCH_MIN_N = 0.05  # below this the wrench arrow is hidden [N]
+
+
+def arrow_length_m(magnitude: np.ndarray | float, scale_per_sqrt: float) -> np.ndarray:
+    """The drawn length of an arrow: ``scale · sqrt(|v|)`` (readable over three decades)."""
+    return scale_per_sqrt * np.sqrt(np.abs(np.asarray(magnitude, dtype=float)))
+
+
+def scaled_arrow(vec: np.ndarray, scale_per_sqrt: float, max_m: float = np.inf) -> np.ndarray:
+    """``vec`` (k, 3) rescaled to :func:`arrow_length_m` of its norm (capped at ``max_m``)."""
+    v = np.asarray(vec, dtype=float)
+    n = np.linalg.norm(v, axis=-1, keepdims=True)
+    length = np.minimum(arrow_length_m(n, scale_per_sqrt), max_m)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        return np.where(n > 0, v / np.where(n > 0, n, 1.0) * length, 0.0)
 
 
 @dataclass
@@ -36,6 +76,8 @@ class FrameState:
         wrench_pbar: the F/T reading in {p̄} (6,) [N, N·m], or None.
         pos_world_pbar, quat_world_pbar: the nominal peg frame (3,), (4,) wxyz, or None.
         contact_pos, contact_force: (k, 3) world [m], [N] (the active contacts), or None.
+        peg_depth_m: the true depth of each peg (n_pegs,) [m] for the peg states, or None.
+        ghost: show the plate at the estimated pose (after a θ estimate).
     """
 
     q: np.ndarray
@@ -44,9 +86,18 @@ class FrameState:
     quat_world_pbar: np.ndarray | None = None
     contact_pos: np.ndarray | None = None
     contact_force: np.ndarray | None = None
+    peg_depth_m: np.ndarray | None = None
+    ghost: bool = False
 
 
-def episode_frame(ep: Episode, k: int) -> FrameState:
+def seated_depth_m(meta: dict[str, Any]) -> float:
+    """The depth from which a peg counts as seated: its length less the success tolerance [m]."""
+    length = float((meta.get("set") or {}).get("peg_length_mm", float("nan"))) / 1000.0
+    tol = float(((meta.get("setup") or {}).get("sim") or {}).get("success_tolerance_m", 2e-4))
+    return length - tol if np.isfinite(length) else np.inf
+
+
+def episode_frame(ep: Episode, k: int, ghost_from_s: float = np.inf) -> FrameState:
     """Frame ``k`` of an episode (its contacts cut to the recorded count, zero forces dropped)."""
     n = int(min(int(ep["contact_count"][k]), ep["contact_pos"].shape[1]))
     cp = ep["contact_pos"][k, :n]
@@ -59,6 +110,8 @@ def episode_frame(ep: Episode, k: int) -> FrameState:
         quat_world_pbar=ep["quat_world_pbar"][k],
         contact_pos=cp[keep],
         contact_force=cf[keep],
+        peg_depth_m=ep["gt_depth_m"][k],
+        ghost=bool(ep["t_s"][k] >= ghost_from_s),
     )
 
 
@@ -75,8 +128,11 @@ class SceneNodes:
         server: the viser server.
         model: the scene model.
         root: scene-tree prefix.
-        force_scale_m_per_n, moment_scale_m_per_nm, contact_scale_m_per_n: arrow lengths.
+        force_scale, moment_scale, contact_scale: arrow lengths per square root of the
+            magnitude [m/√N], [m/√(N·m)], [m/√N] (see :func:`arrow_length_m`).
         xray: draw the tool and flange see-through, so the wrench arrows inside them show.
+        hole_xray: draw the hole plate see-through, so the pegs inside their holes show.
+        seated_m: the depth from which a peg is seated [m] (for the peg state colours).
     """
 
     def __init__(
@@ -85,19 +141,24 @@ class SceneNodes:
         model: SceneModel,
         root: str = "/scene",
         *,
-        force_scale_m_per_n: float = 0.008,
-        moment_scale_m_per_nm: float = 0.1,
-        contact_scale_m_per_n: float = 0.02,
+        force_scale: float = FORCE_SCALE_M_PER_SQRT_N,
+        moment_scale: float = MOMENT_SCALE_M_PER_SQRT_NM,
+        contact_scale: float = CONTACT_SCALE_M_PER_SQRT_N,
         xray: bool = True,
+        hole_xray: bool = False,
+        seated_m: float = np.inf,
     ) -> None:
         self.server = server
         self.model = model
         self.root = root
-        self.force_scale_m_per_n = force_scale_m_per_n
-        self.moment_scale_m_per_nm = moment_scale_m_per_nm
-        self.contact_scale_m_per_n = contact_scale_m_per_n
+        self.force_scale = force_scale
+        self.moment_scale = moment_scale
+        self.contact_scale = contact_scale
+        self.seated_m = seated_m
         self.show_wrench = True
         self.show_contacts = True
+        self.show_peg_states = True
+        self.show_ghost = True
         self._lock = threading.Lock()
         scene = server.scene
         pos, quat = model.kinematics(np.zeros(model.nq))
@@ -108,18 +169,21 @@ class SceneNodes:
                 f"{root}/{name}", show_axes=False, position=pos[b].copy(), wxyz=quat[b].copy()
             )
         self.meshes: list[Any] = []
+        self.peg_meshes: dict[int, int] = {}  # peg index -> index into meshes
         for i, bm in enumerate(model.meshes):
-            rgb = (round(255 * bm.rgba[0]), round(255 * bm.rgba[1]), round(255 * bm.rgba[2]))
             self.meshes.append(
                 scene.add_mesh_simple(
                     f"{root}/{bm.body}/mesh{i}",
                     vertices=bm.vertices_b,
                     faces=bm.faces,
-                    color=rgb,
-                    opacity=self._opacity(bm.body, bm.rgba[3], xray),
+                    color=_rgb(bm.rgba),
+                    opacity=self._opacity(bm.body, bm.rgba[3], xray, hole_xray),
                     flat_shading=False,
                 )
             )
+            if bm.peg >= 0:
+                self.peg_meshes[bm.peg] = i
+        self._xray, self._hole_xray = xray, hole_xray
         self.pbar = scene.add_frame(
             f"{root}/pbar", axes_length=0.015, axes_radius=0.0006, origin_radius=0.001
         )
@@ -128,38 +192,95 @@ class SceneNodes:
             f"{root}/wrench",
             points=zero,
             colors=np.array([FORCE_RGB, MOMENT_RGB], dtype=np.uint8),
-            shaft_radius=0.0012,
-            head_radius=0.0028,
-            head_length=0.005,
+            shaft_radius=0.0015,
+            head_radius=0.0035,
+            head_length=0.006,
         )
+        # the label is drawn on top of everything (viser arrows have no depth-test switch)
+        self.wrench_label = scene.add_label(
+            f"{root}/wrench_label", "", depth_test=False, font_screen_scale=0.8, visible=False
+        )
+        self._label_text = ""
         self.contacts = scene.add_arrows(
             f"{root}/contacts",
             points=np.zeros((1, 2, 3), dtype=np.float32),
             colors=CONTACT_RGB,
-            shaft_radius=0.0005,
-            head_radius=0.0011,
-            head_length=0.002,
+            shaft_radius=0.0004,
+            head_radius=0.0012,
+            head_length=0.0025,
             visible=False,
         )
+        self.ghost: Any = None
+        self._ghost_visible = False
+        self._peg_state: dict[int, int] = {}
+        self.peg_state = np.zeros(0, dtype=np.int8)  # the last frame's states
         self._last_pose: dict[int, np.ndarray] = {}
 
     @staticmethod
-    def _opacity(body: str, alpha: float, xray: bool) -> float | None:
+    def _opacity(body: str, alpha: float, xray: bool, hole_xray: bool = False) -> float | None:
         if xray and body in XRAY_BODIES:
             return min(XRAY_OPACITY, float(alpha))
+        if hole_xray and body == HOLE_PLATE:
+            return min(HOLE_XRAY_OPACITY, float(alpha))
         return None if alpha >= 1.0 else float(alpha)
+
+    def _apply_opacity(self) -> None:
+        for i, bm in enumerate(self.model.meshes):
+            if bm.body in XRAY_BODIES or bm.body == HOLE_PLATE:
+                self.meshes[i].opacity = self._opacity(
+                    bm.body, bm.rgba[3], self._xray, self._hole_xray
+                )
 
     def set_xray(self, xray: bool) -> None:
         """Draw the tool and flange see-through (True) or as they are."""
-        for i, bm in enumerate(self.model.meshes):
-            if bm.body in XRAY_BODIES:
-                self.meshes[i].opacity = self._opacity(bm.body, bm.rgba[3], xray)
+        self._xray = bool(xray)
+        self._apply_opacity()
+
+    def set_hole_xray(self, see_through: bool) -> None:
+        """Draw the hole plate see-through (True), so the pegs inside the holes show."""
+        self._hole_xray = bool(see_through)
+        self._apply_opacity()
 
     def set_arm_visible(self, visible: bool) -> None:
         """Show or hide the arm's links (bodies named ``ur5e_*``)."""
         for i, bm in enumerate(self.model.meshes):
             if bm.body.startswith(ARM_PREFIX):
                 self.meshes[i].visible = visible
+
+    def set_ghost(self, T_parent_plate: np.ndarray | None, parent: str = "tool") -> None:
+        """The peg plate drawn see-through (green) at a believed pose ``T_parent_plate`` (4×4)
+        in body ``parent``'s frame (moving with it); None removes it. Shown by frames whose
+        :attr:`FrameState.ghost` is set.
+        """
+        if self.ghost is not None:
+            self.ghost.remove()
+            self.ghost = None
+            self._ghost_visible = False
+        if T_parent_plate is None or parent not in self.model.body_names:
+            return
+        b = self.model.body_names.index(parent)
+        if b not in self.bodies:
+            return
+        q = np.zeros(4)
+        mujoco.mju_mat2Quat(q, np.asarray(T_parent_plate[:3, :3], dtype=float).ravel())
+        scene = self.server.scene
+        self.ghost = scene.add_frame(
+            f"{self.root}/{parent}/ghost_plate",
+            show_axes=False,
+            position=np.asarray(T_parent_plate[:3, 3], dtype=float),
+            wxyz=q,
+            visible=False,
+        )
+        for i, bm in enumerate(self.model.meshes):
+            if bm.body == PEG_PLATE:
+                scene.add_mesh_simple(
+                    f"{self.root}/{parent}/ghost_plate/mesh{i}",
+                    vertices=bm.vertices_b,
+                    faces=bm.faces,
+                    color=GHOST_RGB,
+                    opacity=GHOST_OPACITY,
+                    flat_shading=False,
+                )
 
     def update(self, state: FrameState) -> None:
         """Move the scene to one frame (thread-safe; one batch of messages)."""
@@ -177,11 +298,30 @@ class SceneNodes:
                     h.wxyz = pose[3:]
                 self._update_wrench(state)
                 self._update_contacts(state)
+                self._update_pegs(state)
+                want = bool(state.ghost and self.show_ghost and self.ghost is not None)
+                if want != self._ghost_visible and self.ghost is not None:
+                    self.ghost.visible = want
+                    self._ghost_visible = want
+
+    def _update_pegs(self, state: FrameState) -> None:
+        if state.peg_depth_m is None or not self.peg_meshes:
+            return
+        states = self.model.peg_states(state.peg_depth_m, state.contact_pos, self.seated_m)
+        self.peg_state = states
+        for k, i in self.peg_meshes.items():
+            st = int(states[k]) if k < states.size and self.show_peg_states else FREE
+            if self._peg_state.get(k) == st:
+                continue
+            self._peg_state[k] = st
+            rgb = PEG_STATE_RGB.get(st)
+            self.meshes[i].color = _rgb(self.model.meshes[i].rgba) if rgb is None else rgb
 
     def _update_wrench(self, state: FrameState) -> None:
         if state.pos_world_pbar is None or state.quat_world_pbar is None:
             self.pbar.visible = False
             self.wrench.visible = False
+            self._set_label("")
             return
         o = np.asarray(state.pos_world_pbar, dtype=float)
         qw = np.asarray(state.quat_world_pbar, dtype=float)
@@ -194,13 +334,28 @@ class SceneNodes:
             or not np.all(np.isfinite(state.wrench_pbar))
         ):
             self.wrench.visible = False
+            self._set_label("")
             return
         w = np.asarray(state.wrench_pbar, dtype=float)
-        f_world = _quat_rotate(qw, w[:3]) * self.force_scale_m_per_n
-        m_world = _quat_rotate(qw, w[3:]) * self.moment_scale_m_per_nm
+        fn = float(np.linalg.norm(w[:3]))
+        f_world = scaled_arrow(_quat_rotate(qw, w[:3]), self.force_scale)
+        m_world = scaled_arrow(_quat_rotate(qw, w[3:]), self.moment_scale)
+        if fn < WRENCH_MIN_N:
+            f_world = np.zeros(3)
         pts = np.array([[o, o + f_world], [o, o + m_world]], dtype=np.float32)
         self.wrench.points = pts
         self.wrench.visible = True
+        if fn >= WRENCH_MIN_N:
+            self.wrench_label.position = o + f_world
+        self._set_label(f"|F| {fn:.1f} N" if fn >= WRENCH_MIN_N else "")
+
+    def _set_label(self, text: str) -> None:
+        if text == self._label_text:
+            return
+        self._label_text = text
+        if text:
+            self.wrench_label.text = text
+        self.wrench_label.visible = bool(text)
 
     def _update_contacts(self, state: FrameState) -> None:
         cp, cf = state.contact_pos, state.contact_force
@@ -210,29 +365,99 @@ class SceneNodes:
             return
         cp = np.asarray(cp, dtype=np.float32)
         # the force on the second geom of each contact: drawn pointing into that body from the point
-        tip = cp + np.asarray(cf, dtype=np.float32) * np.float32(self.contact_scale_m_per_n)
+        tip = cp + scaled_arrow(cf, self.contact_scale, CONTACT_MAX_M).astype(np.float32)
         self.contacts.points = np.stack([cp, tip], axis=1)
         self.contacts.visible = True
 
     def remove(self) -> None:
         """Remove every node of this scene."""
-        for h in [*self.meshes, *self.bodies.values(), self.pbar, self.wrench, self.contacts]:
+        self.set_ghost(None)
+        for h in [
+            *self.meshes,
+            *self.bodies.values(),
+            self.pbar,
+            self.wrench,
+            self.wrench_label,
+            self.contacts,
+        ]:
             h.remove()
 
 
-def camera_for(model: SceneModel, q: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
-    """A camera (position, look-at) framing the two plates from the side, a little above.
+def _rgb(rgba: tuple[float, ...]) -> tuple[int, int, int]:
+    return (round(255 * rgba[0]), round(255 * rgba[1]), round(255 * rgba[2]))
+
+
+CAMERA_PRESETS = ("front", "side", "close-up", "follow")
+_ELEVATION_DEG = {"front": 22.0, "side": 18.0, "close-up": 30.0, "follow": 25.0}
+
+
+def _away_from_base(model: SceneModel, centre: np.ndarray) -> np.ndarray:
+    """The horizontal unit vector from the arm's base to ``centre`` (a default without an arm)."""
+    base = model.body_pos("ur5e_base")
+    if base is not None:
+        d = (centre - base)[:2]
+        if np.linalg.norm(d) > 1e-6:
+            return d / np.linalg.norm(d)
+    d = np.array([0.75, -0.55])
+    return d / np.linalg.norm(d)
+
+
+def camera_preset(
+    model: SceneModel, name: str = "front", q: np.ndarray | None = None
+) -> tuple[np.ndarray, np.ndarray]:
+    """A camera (position, look-at) of one of :data:`CAMERA_PRESETS`.
+
+    - ``front``: both plates from beyond them, the arm behind them, a little above;
+    - ``side``: both plates from the side, at right angles to ``front``;
+    - ``close-up``: the hole plate's top and the pegs, near;
+    - ``follow``: near the peg plate, looking at it (re-aimed every frame by the viewer).
 
     Args:
         model: the scene.
-        q: the drive joints to frame (an episode's first frame); None keeps the last pose.
+        name: the preset.
+        q: the drive joints to frame; None keeps the model's last pose.
+
+    Raises:
+        ConfigError: an unknown preset.
     """
+    if name not in CAMERA_PRESETS:
+        raise ConfigError(f"camera: expected one of {list(CAMERA_PRESETS)}, got {name!r}")
     if q is not None:
         model.kinematics(np.asarray(q, dtype=float))
-    centre, radius = model.extent_m(["hole_plate", "peg_plate"])
-    distance = max(3.2 * radius, 0.15)
-    direction = np.array([0.75, -0.55, 0.45])  # from the side away from the arm base
-    return centre + distance * direction / np.linalg.norm(direction), centre
+    if name == "follow":
+        centre, radius = model.extent_m([PEG_PLATE])
+        distance = max(3.0 * radius, 0.08)
+    elif name == "close-up":
+        centre, radius = model.extent_m([HOLE_PLATE])
+        top = model.body_pos(HOLE_PLATE)
+        if top is not None:
+            centre = np.array([centre[0], centre[1], top[2]])
+        distance = max(2.2 * radius, 0.08)
+    else:
+        centre, radius = model.extent_m([HOLE_PLATE, PEG_PLATE])
+        distance = max(3.6 * radius, 0.15)
+    h = _away_from_base(model, centre)
+    if name == "side":
+        h = np.array([h[1], -h[0]])  # to the right of the arm's reach
+    el = np.radians(_ELEVATION_DEG[name])
+    direction = np.array([h[0] * np.cos(el), h[1] * np.cos(el), np.sin(el)])
+    return centre + distance * direction, centre
 
 
-__all__ = ["FrameState", "SceneNodes", "camera_for", "episode_frame"]
+def camera_for(model: SceneModel, q: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """The initial camera: :func:`camera_preset` ``"front"`` at ``q``."""
+    return camera_preset(model, "front", q)
+
+
+__all__ = [
+    "CAMERA_PRESETS",
+    "PEG_STATE_RGB",
+    "FrameState",
+    "SceneNodes",
+    "arrow_length_m",
+    "camera_for",
+    "camera_preset",
+    "episode_frame",
+    "scaled_arrow",
+    "seated_depth_m",
+]

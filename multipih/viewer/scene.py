@@ -7,6 +7,7 @@ mesh in the body's frame; a frame is then just the poses of the bodies that move
 
 from __future__ import annotations
 
+import re
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -16,6 +17,14 @@ import numpy as np
 from multipih.exceptions import DataFormatError
 
 HIDDEN_GROUP = 3  # MuJoCo geom groups >= 3 are collision-only / invisible here
+PEG_PLATE = "peg_plate"
+HOLE_PLATE = "hole_plate"
+_PEG_GEOM = re.compile(r"peg(\d+)$")
+TOUCH_TOL_M = 1e-3  # a contact this close to a peg's cylinder touches it [m]
+
+#: per-peg states (:meth:`SceneModel.peg_states`)
+FREE, TOUCHING, IN_HOLE, SEATED = 0, 1, 2, 3
+PEG_STATE_NAMES = ("free", "touching", "in the hole", "seated")
 
 
 @dataclass(frozen=True)
@@ -28,6 +37,8 @@ class BodyMesh:
         faces: (F, 3) uint32 triangle indices.
         rgba: colour, 4 floats in [0, 1].
         n_geoms: how many MuJoCo geoms were merged into it.
+        peg: the peg's index for a peg's own mesh (geom ``peg{k}`` of body ``peg_plate``, one
+            mesh per peg so each can show its state), else -1.
     """
 
     body: str
@@ -35,6 +46,7 @@ class BodyMesh:
     faces: np.ndarray
     rgba: tuple[float, float, float, float]
     n_geoms: int
+    peg: int = -1
 
 
 def _box(half: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -185,7 +197,9 @@ class SceneModel:
 
     def _build_meshes(self) -> list[BodyMesh]:
         m = self.model
-        groups: dict[tuple[int, tuple[float, ...]], list[tuple[np.ndarray, np.ndarray]]] = {}
+        groups: dict[tuple[int, tuple[float, ...], int], list[tuple[np.ndarray, np.ndarray]]] = {}
+        plate = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, PEG_PLATE)
+        self.peg_geoms: dict[int, int] = {}  # peg index -> geom id
         for g in range(m.ngeom):
             rgba = m.geom_rgba[g]
             if m.geom_matid[g] >= 0 and np.allclose(rgba, [0.5, 0.5, 0.5, 1.0]):
@@ -198,10 +212,16 @@ class SceneModel:
             v, f = mesh
             R = _quat_to_R(m.geom_quat[g])
             v_b = v @ R.T + m.geom_pos[g]
-            key = (int(m.geom_bodyid[g]), tuple(round(float(c), 4) for c in rgba))
+            peg = -1
+            if int(m.geom_bodyid[g]) == plate:
+                match = _PEG_GEOM.match(mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_GEOM, g) or "")
+                if match:
+                    peg = int(match.group(1))
+                    self.peg_geoms[peg] = g
+            key = (int(m.geom_bodyid[g]), tuple(round(float(c), 4) for c in rgba), peg)
             groups.setdefault(key, []).append((v_b, f))
         out = []
-        for (b, rgba), parts in groups.items():
+        for (b, rgba, peg), parts in groups.items():
             offs = np.cumsum([0] + [len(v) for v, _ in parts[:-1]])
             verts = np.concatenate([v for v, _ in parts]).astype(np.float32)
             faces = np.concatenate([f + o for (_, f), o in zip(parts, offs, strict=True)]).astype(
@@ -214,6 +234,7 @@ class SceneModel:
                     faces,
                     (rgba[0], rgba[1], rgba[2], rgba[3]),
                     len(parts),
+                    peg,
                 )
             )
         return out
@@ -243,6 +264,73 @@ class SceneModel:
         bid = mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_BODY, name)
         return None if bid < 0 else self.data.xpos[bid].copy()
 
+    def peg_states(
+        self, depth_m: np.ndarray, contact_pos: np.ndarray | None, seated_m: float
+    ) -> np.ndarray:
+        """Each peg's state after the last :meth:`kinematics`: :data:`FREE`, :data:`TOUCHING`,
+        :data:`IN_HOLE` or :data:`SEATED`.
+
+        Args:
+            depth_m: the true depth of each peg's tip below its hole's top face (n_pegs,) [m]
+                (an episode's ``gt_depth_m[k]``; < 0 above it).
+            contact_pos: the frame's contact points (k, 3) world [m], or None.
+            seated_m: the depth from which a peg is seated [m] (its length less the tolerance).
+
+        A peg is seated at ``depth >= seated_m``, in the hole at ``depth > 0``, touching when a
+        contact point lies on it (within :data:`TOUCH_TOL_M` of its cylinder), else free.
+        """
+        depth = np.asarray(depth_m, dtype=float)
+        out = np.full(depth.shape, FREE, dtype=np.int8)
+        if contact_pos is not None and len(contact_pos) and self.peg_geoms:
+            d, m = self.data, self.model
+            cp = np.asarray(contact_pos, dtype=float)
+            for k, g in self.peg_geoms.items():
+                if k >= out.size:
+                    continue
+                R = d.geom_xmat[g].reshape(3, 3)
+                local = (cp - d.geom_xpos[g]) @ R  # in the peg's frame (its axis along z)
+                r, half = float(m.geom_size[g, 0]), float(m.geom_size[g, 1])
+                on = (np.hypot(local[:, 0], local[:, 1]) <= r + TOUCH_TOL_M) & (
+                    np.abs(local[:, 2]) <= half + TOUCH_TOL_M
+                )
+                if on.any():
+                    out[k] = TOUCHING
+        out[depth > 0.0] = IN_HOLE
+        out[depth >= seated_m] = SEATED
+        return out
+
+    def T_tool_plate(self, theta_rad: float) -> np.ndarray | None:
+        """The peg plate's pose in the tool body's frame for a grasp tilt ``theta_rad`` about
+        Y_p through O_p (the simulator's grasp error, the other two angles zero): where the
+        robot believes the plate is once it has estimated θ. None without the two sites.
+        """
+        m = self.model
+        s_pbar = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_SITE, "peg_nominal")
+        s_p = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_SITE, "peg_true")
+        if s_pbar < 0 or s_p < 0:
+            return None
+
+        def T(pos: np.ndarray, quat: np.ndarray) -> np.ndarray:
+            out = np.eye(4)
+            out[:3, :3] = _quat_to_R(quat)
+            out[:3, 3] = pos
+            return out
+
+        T_tool_pbar = T(m.site_pos[s_pbar], m.site_quat[s_pbar])
+        T_b_p = T(m.site_pos[s_p], m.site_quat[s_p])
+        c, s = np.cos(theta_rad), np.sin(theta_rad)
+        R_y = np.eye(4)
+        R_y[:3, :3] = [[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]]
+        T_p_b = np.eye(4)
+        T_p_b[:3, :3] = T_b_p[:3, :3].T
+        T_p_b[:3, 3] = -T_b_p[:3, :3].T @ T_b_p[:3, 3]
+        return T_tool_pbar @ R_y @ T_p_b
+
+    def site_parent(self, name: str) -> str | None:
+        """The body a site is attached to, or None if absent."""
+        sid = mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_SITE, name)
+        return None if sid < 0 else self.body_names[int(self.model.site_bodyid[sid])]
+
     def extent_m(self, bodies: Sequence[str]) -> tuple[np.ndarray, float]:
         """Centre and radius of the named bodies' meshes in the current pose (for the camera)."""
         pts = []
@@ -258,4 +346,13 @@ class SceneModel:
         return (lo + hi) / 2, float(np.linalg.norm(hi - lo) / 2)
 
 
-__all__ = ["BodyMesh", "SceneModel", "geom_mesh"]
+__all__ = [
+    "FREE",
+    "IN_HOLE",
+    "PEG_STATE_NAMES",
+    "SEATED",
+    "TOUCHING",
+    "BodyMesh",
+    "SceneModel",
+    "geom_mesh",
+]

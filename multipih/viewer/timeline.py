@@ -197,6 +197,236 @@ def plots(ep: Episode, max_points: int = MAX_PLOT_POINTS) -> list[PlotData]:
     return out
 
 
+STAGE_LABELS = {
+    "stage1": ("Stage 1 · constrained state", "S1 constrained state"),
+    "stage2": ("Stage 2 · tilt estimation", "S2 estimation"),
+    "stage3": ("Stage 3 · insertion", "S3 insertion"),
+    "done": ("done", "done"),
+}
+STAGE_COLORS = ("#4c78a8", "#f58518", "#54a24b", "#b279a2", "#e45756", "#72b7b2", "#9d755d")
+
+
+@dataclass(frozen=True)
+class StageSpan:
+    """A run of frames in one stage: ``k0 <= k < k1``, from ``t0_s`` to ``t1_s`` (the next
+    run's first frame, or the last frame's time)."""
+
+    name: str
+    label: str
+    short: str
+    k0: int
+    k1: int
+    t0_s: float
+    t1_s: float
+    color: str
+
+
+def stage_label(name: str) -> tuple[str, str]:
+    """A stage's (label, short label): ``stage2`` is "Stage 2 · tilt estimation"."""
+    if name in STAGE_LABELS:
+        return STAGE_LABELS[name]
+    return (name or "—", name or "—")
+
+
+def stage_spans(stage: np.ndarray, t_s: np.ndarray, names: list[str]) -> list[StageSpan]:
+    """The runs of equal ``stage`` (indices into ``names``), each with its label and colour
+    (one colour per stage name, so a stage entered again keeps its colour)."""
+    s = np.asarray(stage)
+    t = np.asarray(t_s, dtype=float)
+    if s.size == 0:
+        return []
+    starts = np.concatenate([[0], stage_changes(s)])
+    ends = np.concatenate([starts[1:], [s.size]])
+    out = []
+    for k0, k1 in zip(starts, ends, strict=True):
+        i = int(s[k0])
+        name = names[i] if 0 <= i < len(names) else str(i)
+        label, short = stage_label(name)
+        t1 = float(t[k1]) if k1 < s.size else float(t[-1])
+        out.append(
+            StageSpan(
+                name,
+                label,
+                short,
+                int(k0),
+                int(k1),
+                float(t[k0]),
+                t1,
+                STAGE_COLORS[i % len(STAGE_COLORS)] if i >= 0 else "#999999",
+            )
+        )
+    return out
+
+
+@dataclass(frozen=True)
+class EventMark:
+    """A named moment of the episode: an event of ``meta["events"]`` or a stage change."""
+
+    t_s: float
+    frame: int
+    kind: str
+    name: str
+
+
+def _deg(v: Any) -> str:
+    return f"{np.degrees(float(v)):.2f}°" if isinstance(v, (int, float)) else "?"
+
+
+def event_name(ev: dict[str, Any]) -> str:
+    """A short human name for one event: ``θ estimate: θ̂ 41.57° (± 0.07°)``, ``tare``, …"""
+    kind = str(ev.get("kind", "?"))
+    if kind == "stage":
+        label, _ = stage_label(str(ev.get("name", "")))
+        return f"{label} starts"
+    if kind == "tilt_estimate":
+        th = ev.get("theta_rad", ev.get("theta_hat_rad"))
+        std = ev.get("theta_std_rad")
+        extra = f" (± {_deg(std)})" if isinstance(std, (int, float)) else ""
+        return f"θ estimate: θ̂ {_deg(th)}{extra}"
+    if kind == "compensation":
+        lift = ev.get("lift_m")
+        turn = ev.get("turn_rad")
+        parts = []
+        if isinstance(lift, (int, float)):
+            parts.append(f"lift {lift * 1e3:.1f} mm")
+        if isinstance(turn, (int, float)):
+            parts.append(f"turn {_deg(turn)}")
+        return "compensation" + (f": {', '.join(parts)}" if parts else "")
+    if kind == "tare":
+        return "tare (sensor zeroed)"
+    if kind == "constrained_state":
+        return "constrained state reached"
+    if kind == "hole_yaw":
+        return f"hole yaw: ψ {_deg(ev.get('yaw_rad'))}"
+    if kind == "inserted":
+        return "insertion declared complete"
+    if kind in ("abort", "retry"):
+        return f"{kind}: {ev.get('reason', '')}".rstrip(": ")
+    return kind.replace("_", " ")
+
+
+def event_marks(meta: dict[str, Any], t_s: np.ndarray) -> list[EventMark]:
+    """Every event with a time, named (:func:`event_name`), at its frame, in time order."""
+    t = np.asarray(t_s, dtype=float)
+    out = []
+    for ev in meta.get("events") or []:
+        te = ev.get("t_s")
+        if not isinstance(te, (int, float)) or t.size == 0:
+            continue
+        k = int(np.clip(np.searchsorted(t, float(te)), 0, t.size - 1))
+        out.append(EventMark(float(te), k, str(ev.get("kind", "?")), event_name(ev)))
+    return sorted(out, key=lambda m: (m.t_s, m.frame))
+
+
+def jump_targets(spans: list[StageSpan], marks: list[EventMark]) -> tuple[np.ndarray, list[str]]:
+    """The frames the previous / next buttons stop at (stage changes and events) and the name
+    of each (several at one frame joined with " + ")."""
+    names: dict[int, list[str]] = {}
+    for sp in spans[1:]:
+        names.setdefault(sp.k0, []).append(
+            "episode over" if sp.name == "done" else f"{sp.label} starts"
+        )
+    changes = np.array([sp.k0 for sp in spans], dtype=int)
+    for m in marks:
+        if m.kind == "stage" and changes.size and np.abs(changes - m.frame).min() <= 2:
+            continue  # the stage change itself (the event is stamped a step before it)
+        # an event stamped one step before a stage change belongs to it
+        k = m.frame + 1 if m.frame + 1 in set(changes[1:].tolist()) else m.frame
+        lst = names.setdefault(k, [])
+        if m.name not in lst:
+            lst.append(m.name)
+    frames = np.array(sorted(names), dtype=int)
+    return frames, [" + ".join(names[int(k)]) for k in frames]
+
+
+def next_target(frames: np.ndarray, names: list[str], k: int, n: int) -> tuple[int, str]:
+    """The first jump target after frame ``k`` and its name; the last frame ("end") if none."""
+    later = np.flatnonzero(frames > k)
+    if later.size:
+        return int(frames[later[0]]), names[int(later[0])]
+    return max(n - 1, 0), "end of the episode"
+
+
+def prev_target(frames: np.ndarray, names: list[str], k: int) -> tuple[int, str]:
+    """The last jump target before frame ``k`` and its name; frame 0 ("start") if none."""
+    earlier = np.flatnonzero(frames < k)
+    if earlier.size:
+        return int(frames[earlier[-1]]), names[int(earlier[-1])]
+    return 0, "start of the episode"
+
+
+def bands_css(spans: list[StageSpan], x0: float, x1: float, key: str = "frame") -> str:
+    """A CSS ``linear-gradient`` of the stage colours over ``[x0, x1]`` in frames (``key=
+    "frame"``) or seconds (``"t"``): the slider track's stage bands."""
+    span = x1 - x0
+    if not spans or not span > 0:
+        return ""
+    parts = []
+    for sp in spans:
+        a, b = (sp.k0, sp.k1) if key == "frame" else (sp.t0_s, sp.t1_s)
+        fa = 100.0 * min(max((a - x0) / span, 0.0), 1.0)
+        fb = 100.0 * min(max((b - x0) / span, 0.0), 1.0)
+        parts.append(f"{sp.color} {fa:.2f}%, {sp.color} {fb:.2f}%")
+    return "linear-gradient(to right, " + ", ".join(parts) + ")"
+
+
+def _json_floats(a: np.ndarray, digits: int = 5) -> list[float | None]:
+    """Floats for JSON: NaN and inf as null, rounded to ``digits`` significant digits."""
+    out: list[float | None] = []
+    for v in np.asarray(a, dtype=float).tolist():
+        out.append(float(f"{v:.{digits}g}") if np.isfinite(v) else None)
+    return out
+
+
+def story_payload(ep: Episode, key: str = "", max_points: int = MAX_PLOT_POINTS) -> dict[str, Any]:
+    """What the story panel draws (JSON-able): the plots (without the stage index, which the
+    bands show), the stage spans, the named events, and the decimated frames' times."""
+    idx = plot_indices(ep.n_steps, max_points)
+    t_all = np.asarray(ep["t_s"], dtype=float)
+    names = list(ep.meta.get("stage_names") or [])
+    spans = stage_spans(ep["stage"], t_all, names)
+    marks = event_marks(ep.meta, t_all)
+    plot_list = []
+    for pd in plots(ep, max_points):
+        if pd.title.startswith("Stage"):
+            continue
+        plot_list.append(
+            {
+                "title": pd.title,
+                "range": list(y_range(pd)),
+                "series": [
+                    {"name": name, "color": COLORS[i % len(COLORS)], "y": _json_floats(v)}
+                    for i, (name, v) in enumerate(pd.series.items())
+                ],
+            }
+        )
+    n = ep.n_steps
+    return {
+        "id": f"{key}:{n}:{t_all[-1] if n else 0:.6f}",
+        "n": n,
+        "t0": float(t_all[0]) if n else 0.0,
+        "t1": float(t_all[-1]) if n > 1 else 1.0,
+        "t": _json_floats(t_all[idx], 8),
+        "k": [int(i) for i in idx],
+        "plots": plot_list,
+        "stages": [
+            {
+                "name": sp.name,
+                "label": sp.label,
+                "short": sp.short,
+                "k0": sp.k0,
+                "k1": sp.k1,
+                "t0": sp.t0_s,
+                "t1": sp.t1_s,
+                "color": sp.color,
+            }
+            for sp in spans
+        ],
+        "events": [{"t": m.t_s, "k": m.frame, "kind": m.kind, "name": m.name} for m in marks],
+        "slider_bands": bands_css(spans, 0, max(n - 1, 1)),
+    }
+
+
 def _fmt(v: Any) -> str:
     if isinstance(v, float):
         return f"{v:.6g}"
@@ -205,6 +435,19 @@ def _fmt(v: Any) -> str:
     if isinstance(v, dict):
         return json.dumps(v)
     return str(v)
+
+
+def _in_degrees(key: str, value: Any) -> tuple[str, Any]:
+    """``("grasp_tilt_rad", 0.7459)`` → ``("grasp_tilt_deg", 42.74)``: angles as the readout
+    gives them (numbers and lists of numbers; anything else unchanged)."""
+    if not key.endswith("_rad"):
+        return key, value
+    deg = key.removesuffix("_rad") + "_deg"
+    if isinstance(value, (int, float)) and not isinstance(value, bool):
+        return deg, round(float(np.degrees(value)), 4)
+    if isinstance(value, list) and all(isinstance(x, (int, float)) for x in value):
+        return deg, [round(float(np.degrees(x)), 4) for x in value]
+    return key, value
 
 
 def summary_markdown(meta: dict[str, Any], n_steps: int) -> str:
@@ -224,7 +467,8 @@ def summary_markdown(meta: dict[str, Any], n_steps: int) -> str:
         "",
     ]
     for k, v in (meta.get("deviation") or {}).items():
-        lines.append(f"- {k}: {_fmt(v)}")
+        name, value = _in_degrees(k, v)
+        lines.append(f"- {name}: {_fmt(value)}")
     stages = meta.get("stages") or []
     if stages:
         lines += ["", "**Stages**", ""]
@@ -235,10 +479,10 @@ def summary_markdown(meta: dict[str, Any], n_steps: int) -> str:
     events = meta.get("events") or []
     lines += ["", f"**Events** ({len(events)})", ""]
     for ev in events[:30]:
-        rest = {k: v for k, v in ev.items() if k not in ("t_s", "kind")}
+        rest = dict(_in_degrees(k, v) for k, v in ev.items() if k not in ("t_s", "kind", "name"))
         lines.append(
-            f"- {_fmt(ev.get('t_s'))} s {ev.get('kind')}: "
-            + ", ".join(f"{k}={_fmt(v)}" for k, v in rest.items())
+            f"- {_fmt(ev.get('t_s'))} s **{event_name(ev)}**"
+            + (": " + ", ".join(f"{k}={_fmt(v)}" for k, v in rest.items()) if rest else "")
         )
     if len(events) > 30:
         lines.append(f"- … {len(events) - 30} more")
@@ -255,15 +499,27 @@ def summary_markdown(meta: dict[str, Any], n_steps: int) -> str:
 
 
 __all__ = [
+    "STAGE_COLORS",
+    "EventMark",
     "PlotData",
+    "StageSpan",
+    "bands_css",
     "episode_label",
     "event_indices",
+    "event_marks",
+    "event_name",
+    "jump_targets",
     "next_change",
+    "next_target",
     "plot_indices",
     "plots",
     "prev_change",
+    "prev_target",
     "read_meta",
     "stage_changes",
+    "stage_label",
+    "stage_spans",
+    "story_payload",
     "summary_markdown",
     "tilt_estimates",
     "true_tilt_rad",
