@@ -6,6 +6,7 @@ runs forward kinematics once and sends one batch of pose and arrow updates.
 
 from __future__ import annotations
 
+import json
 import threading
 import time
 from dataclasses import dataclass
@@ -17,9 +18,17 @@ import numpy as np
 from multipih.exceptions import DataFormatError
 from multipih.experiment.episode import Episode, episode_files
 from multipih.viewer import timeline as tl
-from multipih.viewer.draw import SceneNodes, camera_for, episode_frame
-from multipih.viewer.scene import SceneModel
-from multipih.viewer.server import DEFAULT_HOST, DEFAULT_PORT, start_server, url_of
+from multipih.viewer.draw import CAMERA_PRESETS, SceneNodes, camera_preset, episode_frame
+from multipih.viewer.scene import PEG_PLATE, SceneModel
+from multipih.viewer.server import (
+    DEFAULT_HOST,
+    DEFAULT_PORT,
+    run_javascript,
+    start_server,
+    url_of,
+)
+from multipih.viewer.story import EpisodeStory, peg_state_legend_html
+from multipih.viewer.story_js import SOURCE as STORY_JS
 
 SPEEDS = ("0.1x", "0.25x", "0.5x", "1x", "2x", "5x", "10x")
 PLAY_RATE_HZ = 30.0
@@ -123,6 +132,7 @@ class EpisodeViewer:
         self.entries, self.episode, skipped = load_first(entries)
         self.unreadable += skipped
         self.server = start_server(host, port, label="multipih view")
+        run_javascript(self.server, STORY_JS + '\nwindow.multipihStory.install({mode: "live"});')
         self._lock = threading.RLock()
         self.frame = -1
         self.index = -1
@@ -130,11 +140,13 @@ class EpisodeViewer:
         self.client_events = 0  # GUI events that came from a browser (for tests)
         self.last_update_s = 0.0
         self.nodes: SceneNodes | None = None
+        self.story: EpisodeStory | None = None
+        self.camera_name = "front"
         self._camera: tuple[np.ndarray, np.ndarray] | None = None
+        self._follow_offset = np.zeros(3)
         self._model_key = ""
-        self._plots: list[Any] = []
-        self._changes = np.zeros(0, dtype=int)
-        self._events = np.zeros(0, dtype=int)
+        self._estimate_shown = -1
+        self._next_label = ""
         self._build_gui()
         self._set_episode(0, self.episode)
         self._stop = threading.Event()
@@ -158,64 +170,81 @@ class EpisodeViewer:
 
     def _build_gui(self) -> None:
         gui = self.server.gui
-        with gui.add_folder("Episode"):
-            self.picker: Any = gui.add_dropdown(
-                "Episode", [e.label for e in self.entries], initial_value=self.entries[0].label
-            )
-            self.readout: Any = gui.add_markdown("")
-        with gui.add_folder("Timeline"):
-            self.slider: Any = gui.add_slider("Frame", min=0, max=1, step=1, initial_value=0)
-            self.play_button: Any = gui.add_button("Play", hint="play / pause the episode")
-            self.speed: Any = gui.add_dropdown("Speed", SPEEDS, initial_value="1x")
-            self.prev_button: Any = gui.add_button("Previous stage change / event")
-            self.next_button: Any = gui.add_button("Next stage change / event")
-        with gui.add_folder("Display", expand_by_default=False):
+        # the readout and the timeline stay on top: the panels below open in tabs
+        self.picker: Any = gui.add_dropdown(
+            "Episode", [e.label for e in self.entries], initial_value=self.entries[0].label
+        )
+        self.readout: Any = gui.add_html("")
+        self.slider: Any = gui.add_slider("Frame", min=0, max=1, step=1, initial_value=0)
+        self.play_button: Any = gui.add_button("Play", hint="play / pause the episode")
+        self.speed: Any = gui.add_dropdown("Speed", SPEEDS, initial_value="1x")
+        self.prev_button: Any = gui.add_button(
+            "◀ Previous event", hint="the previous stage change or event"
+        )
+        self.next_button: Any = gui.add_button(
+            "Next event ▶", hint="the next stage change or event (its name is in the readout)"
+        )
+        self.camera: Any = gui.add_button_group("Camera", CAMERA_PRESETS)
+        tabs = gui.add_tab_group()
+        self.plot_tab: Any = tabs.add_tab("Plots")
+        with self.plot_tab:
+            self.story_html: Any = gui.add_html("")
+        with tabs.add_tab("Display"):
             self.show_arm: Any = gui.add_checkbox("Arm", initial_value=True)
+            self.hole_xray: Any = gui.add_checkbox(
+                "See-through hole plate", initial_value=False, hint="shows the pegs in the holes"
+            )
+            self.xray: Any = gui.add_checkbox("See-through tool", initial_value=True)
+            self.show_pegs: Any = gui.add_checkbox("Peg states (colours)", initial_value=True)
+            self.show_ghost: Any = gui.add_checkbox(
+                "Plate at θ̂ (green, after the estimate)", initial_value=True
+            )
             self.show_wrench: Any = gui.add_checkbox(
                 "Wrist wrench (red force, violet moment)", initial_value=True
             )
             self.show_contacts: Any = gui.add_checkbox("Contact forces (blue)", initial_value=True)
-            self.xray: Any = gui.add_checkbox("See-through tool", initial_value=True)
             self.force_scale: Any = gui.add_slider(
-                "Wrench arrows [mm/N]", min=0.5, max=20.0, step=0.5, initial_value=8.0
+                "Wrench arrows [mm/√N]", min=1.0, max=30.0, step=0.5, initial_value=8.0
             )
             self.contact_scale: Any = gui.add_slider(
-                "Contact arrows [mm/N]", min=1.0, max=100.0, step=1.0, initial_value=20.0
+                "Contact arrows [mm/√N]", min=0.5, max=10.0, step=0.5, initial_value=3.0
             )
-        self.plot_folder: Any = gui.add_folder("Plots")
-        with gui.add_folder("Config and outcome", expand_by_default=False):
+            gui.add_html(peg_state_legend_html())
+        with tabs.add_tab("Config and outcome"):
             self.summary: Any = gui.add_markdown("")
+
+        def from_client(event: Any) -> None:
+            if event.client is not None:
+                self.client_events += 1
 
         @self.slider.on_update
         def _(event: Any) -> None:
-            if event.client is not None:
-                self.client_events += 1
+            from_client(event)
             self.show_frame(int(self.slider.value))
 
         @self.play_button.on_click
         def _(event: Any) -> None:
-            if event.client is not None:
-                self.client_events += 1
+            from_client(event)
             self.set_playing(not self.playing)
 
         @self.next_button.on_click
         def _(event: Any) -> None:
-            if event.client is not None:
-                self.client_events += 1
-            self.slider.value = tl.next_change(
-                self._changes, self.frame, self.episode.n_steps, self._events
-            )
+            from_client(event)
+            self.jump(+1)
 
         @self.prev_button.on_click
         def _(event: Any) -> None:
-            if event.client is not None:
-                self.client_events += 1
-            self.slider.value = tl.prev_change(self._changes, self.frame, self._events)
+            from_client(event)
+            self.jump(-1)
+
+        @self.camera.on_click
+        def _(event: Any) -> None:
+            from_client(event)
+            self.set_camera(str(self.camera.value))
 
         @self.picker.on_update
         def _(event: Any) -> None:
-            if event.client is not None:
-                self.client_events += 1
+            from_client(event)
             labels = [e.label for e in self.entries]
             i = labels.index(self.picker.value)
             if i != self.index:
@@ -225,6 +254,25 @@ class EpisodeViewer:
         def _(_: Any) -> None:
             if self.nodes is not None:
                 self.nodes.set_arm_visible(bool(self.show_arm.value))
+
+        @self.hole_xray.on_update
+        def _(event: Any) -> None:
+            from_client(event)
+            if self.nodes is not None:
+                self.nodes.set_hole_xray(bool(self.hole_xray.value))
+
+        @self.xray.on_update
+        def _(_: Any) -> None:
+            if self.nodes is not None:
+                self.nodes.set_xray(bool(self.xray.value))
+
+        @self.show_pegs.on_update
+        def _(_: Any) -> None:
+            self._redraw_with(show_peg_states=bool(self.show_pegs.value))
+
+        @self.show_ghost.on_update
+        def _(_: Any) -> None:
+            self._redraw_with(show_ghost=bool(self.show_ghost.value))
 
         @self.show_wrench.on_update
         def _(_: Any) -> None:
@@ -236,16 +284,11 @@ class EpisodeViewer:
 
         @self.force_scale.on_update
         def _(_: Any) -> None:
-            self._redraw_with(force_scale_m_per_n=float(self.force_scale.value) * 1e-3)
+            self._redraw_with(force_scale=float(self.force_scale.value) * 1e-3)
 
         @self.contact_scale.on_update
         def _(_: Any) -> None:
-            self._redraw_with(contact_scale_m_per_n=float(self.contact_scale.value) * 1e-3)
-
-        @self.xray.on_update
-        def _(_: Any) -> None:
-            if self.nodes is not None:
-                self.nodes.set_xray(bool(self.xray.value))
+            self._redraw_with(contact_scale=float(self.contact_scale.value) * 1e-3)
 
     def _redraw_with(self, **attrs: Any) -> None:
         with self._lock:
@@ -256,6 +299,40 @@ class EpisodeViewer:
             k = max(self.frame, 0)
             self.frame = -1
             self.show_frame(k)
+
+    def jump(self, direction: int) -> str:
+        """Go to the next (``+1``) or previous (``-1``) stage change or event; returns its name."""
+        with self._lock:
+            story = self.story
+            if story is None:
+                return ""
+            k, name = (story.next_event if direction > 0 else story.prev_event)(self.frame)
+            self.slider.value = k
+            return name
+
+    # --- camera ------------------------------------------------------------------------
+
+    def set_camera(self, name: str) -> tuple[np.ndarray, np.ndarray]:
+        """Point every browser's camera at preset ``name`` (one of ``CAMERA_PRESETS``);
+        ``follow`` keeps it near the peg plate as the frames change."""
+        with self._lock:
+            if self.nodes is None:
+                raise DataFormatError("no episode shown")
+            q = self.episode["q"][max(self.frame, 0)] if self.episode.n_steps else None
+            pos, look = camera_preset(self.nodes.model, name, q)
+            self.camera_name = name
+            self._follow_offset = pos - look
+            self._aim(pos, look)
+            return pos, look
+
+    def _aim(self, pos: np.ndarray, look: np.ndarray) -> None:
+        self._camera = (pos, look)
+        self.server.initial_camera.position = pos
+        self.server.initial_camera.look_at = look
+        for client in self.server.get_clients().values():
+            with client.atomic():
+                client.camera.position = pos
+                client.camera.look_at = look
 
     # --- episodes ----------------------------------------------------------------------
 
@@ -280,6 +357,7 @@ class EpisodeViewer:
         )
         with self._lock:
             self.set_playing(False)
+            story = EpisodeStory(ep, f"{self.entries[index].path}")
             if self.nodes is None or key != self._model_key:
                 model = scene_model_of(ep)
                 if self.nodes is not None:
@@ -289,67 +367,69 @@ class EpisodeViewer:
                 self.nodes = SceneNodes(
                     self.server,
                     model,
-                    force_scale_m_per_n=float(self.force_scale.value) * 1e-3,
-                    contact_scale_m_per_n=float(self.contact_scale.value) * 1e-3,
+                    force_scale=float(self.force_scale.value) * 1e-3,
+                    contact_scale=float(self.contact_scale.value) * 1e-3,
                     xray=bool(self.xray.value),
+                    hole_xray=bool(self.hole_xray.value),
                 )
                 self.nodes.show_wrench = bool(self.show_wrench.value)
                 self.nodes.show_contacts = bool(self.show_contacts.value)
+                self.nodes.show_peg_states = bool(self.show_pegs.value)
+                self.nodes.show_ghost = bool(self.show_ghost.value)
                 self.nodes.set_arm_visible(bool(self.show_arm.value))
                 self._model_key = key
                 if ep.n_steps:
-                    pos, look = camera_for(model, ep["q"][0])
-                    self.server.initial_camera.position = pos
-                    self.server.initial_camera.look_at = look
-                    self._camera = (pos, look)
+                    pos, look = camera_preset(model, self.camera_name, ep["q"][0])
+                    self._follow_offset = pos - look
+                    self._aim(pos, look)
+            self.nodes.seated_m = story.seated_m
+            self.nodes.set_ghost(None)
+            self._estimate_shown = -1
             self.episode = ep
+            self.story = story
             self.index = index
             if self.picker.value != self.entries[index].label:
                 self.picker.value = self.entries[index].label
+            # kept for callers of the old timeline helpers
             self._changes = tl.stage_changes(ep["stage"])
             self._events = tl.event_indices(ep.meta, ep["t_s"])
-            self._stage_names = list(ep.meta.get("stage_names") or [])
-            self._substate_names = list(ep.meta.get("substate_names") or [])
-            self._theta_truth = tl.true_tilt_rad(ep.meta)
-            self._theta_marks = tl.tilt_estimates(ep.meta)
             n = ep.n_steps
             self.slider.max = max(n - 1, 1)
+            self.slider.marks = (
+                tuple((sp.k0, sp.short.split(" ")[0]) for sp in story.spans if sp.k1 - sp.k0 > 1)
+                or None
+            )
             self.slider.disabled = n < 2
             self.summary.content = tl.summary_markdown(ep.meta, n)
-            self._rebuild_plots(ep)
+            self._set_story_panel(story)
             self.frame = -1
             if self.slider.value != 0:
                 self.slider.value = 0  # calls show_frame(0)
             else:
                 self.show_frame(0)
 
-    def _rebuild_plots(self, ep: Episode) -> None:
-        from viser import uplot
+    def _set_slider_marks(self, story: EpisodeStory) -> None:
+        """Each stage's start as a labelled mark under the frame slider (S1, S2, …)."""
+        from viser._messages import GuiSliderMark  # marks are creation-only in viser 1.1.1's API
 
-        for h in self._plots:
-            h.remove()
-        self._plots = []
-        with self.plot_folder:
-            for pd in tl.plots(ep):
-                series: list[Any] = [uplot.Series(label="t [s]")]
-                for i, name in enumerate(pd.series):
-                    series.append(
-                        uplot.Series(label=name, stroke=tl.COLORS[i % len(tl.COLORS)], width=1.5)
-                    )
-                data = (pd.t_s, *pd.series.values())
-                self._plots.append(
-                    self.server.gui.add_uplot(
-                        data=data,
-                        series=tuple(series),
-                        title=pd.title,
-                        scales={
-                            "x": uplot.Scale(time=False, auto=True),
-                            "y": uplot.Scale(auto=False, range=tl.y_range(pd)),
-                        },
-                        legend=uplot.Legend(show=True),
-                        aspect=2.0,
-                    )
-                )
+        marks = [
+            GuiSliderMark(value=float(sp.k0), label=sp.short.split(" ")[0])
+            for sp in story.spans
+            if sp.k1 - sp.k0 > 1
+        ]
+        n = max(self.episode.n_steps - 1, 1)
+        if not marks or marks[-1].value < n:
+            marks.append(GuiSliderMark(value=float(n), label=str(n)))
+        self.slider._marks = tuple(marks)
+
+    def _set_story_panel(self, story: EpisodeStory) -> None:
+        payload = dict(story.payload, slider=self.slider._impl.uuid)
+        data = json.dumps(payload, separators=(",", ":")).replace("</", "<\\/")
+        self.story_html.content = (
+            '<div class="multipih-story-root" style="width:100%"></div>'
+            f'<script type="application/json" class="multipih-story-data" '
+            f'data-id="{payload["id"]}">{data}</script>'
+        )
 
     # --- timeline ----------------------------------------------------------------------
 
@@ -358,38 +438,26 @@ class EpisodeViewer:
         t0 = time.perf_counter()
         with self._lock:
             ep = self.episode
+            story = self.story
             k = int(np.clip(k, 0, ep.n_steps - 1)) if ep.n_steps else 0
-            if k == self.frame or self.nodes is None or ep.n_steps == 0:
+            if k == self.frame or self.nodes is None or story is None or ep.n_steps == 0:
                 return 0.0
             self.frame = k
-            self.nodes.update(episode_frame(ep, k))
-            self.readout.content = self._readout(ep, k)
+            est = story.estimate_index(k)
+            if est != self._estimate_shown:
+                self._estimate_shown = est
+                th = story.theta_hat_rad(k)
+                T = None if th is None else self.nodes.model.T_tool_plate(th)
+                self.nodes.set_ghost(T, self.nodes.model.site_parent("peg_nominal") or "tool")
+            state = episode_frame(ep, k)
+            state.ghost = est > 0
+            self.nodes.update(state)
+            self.readout.content = story.readout_html(k, self.nodes.peg_state)
+            if self.camera_name == "follow":
+                look, _ = self.nodes.model.extent_m([PEG_PLATE])
+                self._aim(look + self._follow_offset, look)
         self.last_update_s = time.perf_counter() - t0
         return self.last_update_s
-
-    def _readout(self, ep: Episode, k: int) -> str:
-        t = float(ep["t_s"][k])
-        si, ui = int(ep["stage"][k]), int(ep["substate"][k])
-        stage = self._stage_names[si] if 0 <= si < len(self._stage_names) else str(si)
-        sub = self._substate_names[ui] if 0 <= ui < len(self._substate_names) else str(ui)
-        f = ep["wrench_pbar"][k]
-        depth = ep["gt_depth_m"][k] * 1e3
-        s_p = float(ep["s_p"][k])
-        branch = {-1: "none", 0: "impedance", 1: "GMR"}.get(
-            int(ep["branch"][k]), str(int(ep["branch"][k]))
-        )
-        est = [th for t_e, th in self._theta_marks if t_e <= t]
-        theta = f"θ̂ {np.degrees(est[-1]):.3f}° / " if est else ""
-        return (
-            f"**t = {t:.3f} s** (frame {k} of {ep.n_steps - 1}) · "
-            f"stage **{stage or '—'}** / {sub or '—'}  \n"
-            f"F = ({f[0]:.2f}, {f[1]:.2f}, {f[2]:.2f}) N · "
-            f"M = ({f[3]:.3f}, {f[4]:.3f}, {f[5]:.3f}) N·m  \n"
-            f"depth {depth.min():.2f} to {depth.max():.2f} mm · "
-            f"contacts {int(ep['contact_count'][k])} · "
-            f"s_p {'—' if not np.isfinite(s_p) else f'{s_p:.3f}'} · branch {branch}  \n"
-            f"{theta}θ {np.degrees(self._theta_truth):.3f}° (truth)"
-        )
 
     def set_playing(self, playing: bool) -> None:
         """Start or pause the playback."""

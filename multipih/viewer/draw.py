@@ -23,6 +23,7 @@ from multipih.viewer.scene import (
     PEG_PLATE,
     SEATED,
     TOUCHING,
+    BodyMesh,
     SceneModel,
 )
 
@@ -38,6 +39,7 @@ ARM_PREFIX = "ur5e_"
 XRAY_BODIES = ("tool", "ur5e_flange")  # drawn see-through: the sensor and {p̄} are inside
 XRAY_OPACITY = 0.3
 HOLE_XRAY_OPACITY = 0.25
+DISC_XRAY_OPACITY = 0.5
 #: a peg's colour per state (free keeps the peg's own colour: orange the hull pair, yellow others)
 PEG_STATE_RGB: dict[int, tuple[int, int, int] | None] = {
     FREE: None,
@@ -130,7 +132,8 @@ class SceneNodes:
         root: scene-tree prefix.
         force_scale, moment_scale, contact_scale: arrow lengths per square root of the
             magnitude [m/√N], [m/√(N·m)], [m/√N] (see :func:`arrow_length_m`).
-        xray: draw the tool and flange see-through, so the wrench arrows inside them show.
+        xray: draw the tool, the flange and the peg plate's disc see-through, so {p̄} and the
+            wrench arrows inside them show (viser's arrows cannot be drawn over other meshes).
         hole_xray: draw the hole plate see-through, so the pegs inside their holes show.
         seated_m: the depth from which a peg is seated [m] (for the peg state colours).
     """
@@ -177,7 +180,7 @@ class SceneNodes:
                     vertices=bm.vertices_b,
                     faces=bm.faces,
                     color=_rgb(bm.rgba),
-                    opacity=self._opacity(bm.body, bm.rgba[3], xray, hole_xray),
+                    opacity=self._opacity(bm, xray, hole_xray),
                     flat_shading=False,
                 )
             )
@@ -196,11 +199,6 @@ class SceneNodes:
             head_radius=0.0035,
             head_length=0.006,
         )
-        # the label is drawn on top of everything (viser arrows have no depth-test switch)
-        self.wrench_label = scene.add_label(
-            f"{root}/wrench_label", "", depth_test=False, font_screen_scale=0.8, visible=False
-        )
-        self._label_text = ""
         self.contacts = scene.add_arrows(
             f"{root}/contacts",
             points=np.zeros((1, 2, 3), dtype=np.float32),
@@ -217,19 +215,20 @@ class SceneNodes:
         self._last_pose: dict[int, np.ndarray] = {}
 
     @staticmethod
-    def _opacity(body: str, alpha: float, xray: bool, hole_xray: bool = False) -> float | None:
-        if xray and body in XRAY_BODIES:
-            return min(XRAY_OPACITY, float(alpha))
-        if hole_xray and body == HOLE_PLATE:
-            return min(HOLE_XRAY_OPACITY, float(alpha))
-        return None if alpha >= 1.0 else float(alpha)
+    def _opacity(bm: BodyMesh, xray: bool, hole_xray: bool = False) -> float | None:
+        alpha = float(bm.rgba[3])
+        if xray and bm.body in XRAY_BODIES:
+            return min(XRAY_OPACITY, alpha)
+        if xray and bm.body == PEG_PLATE and bm.peg < 0:  # the disc: {p̄} and the wrench show
+            return min(DISC_XRAY_OPACITY, alpha)
+        if hole_xray and bm.body == HOLE_PLATE:
+            return min(HOLE_XRAY_OPACITY, alpha)
+        return None if alpha >= 1.0 else alpha
 
     def _apply_opacity(self) -> None:
         for i, bm in enumerate(self.model.meshes):
-            if bm.body in XRAY_BODIES or bm.body == HOLE_PLATE:
-                self.meshes[i].opacity = self._opacity(
-                    bm.body, bm.rgba[3], self._xray, self._hole_xray
-                )
+            if bm.body in (*XRAY_BODIES, HOLE_PLATE, PEG_PLATE) and bm.peg < 0:
+                self.meshes[i].opacity = self._opacity(bm, self._xray, self._hole_xray)
 
     def set_xray(self, xray: bool) -> None:
         """Draw the tool and flange see-through (True) or as they are."""
@@ -321,7 +320,6 @@ class SceneNodes:
         if state.pos_world_pbar is None or state.quat_world_pbar is None:
             self.pbar.visible = False
             self.wrench.visible = False
-            self._set_label("")
             return
         o = np.asarray(state.pos_world_pbar, dtype=float)
         qw = np.asarray(state.quat_world_pbar, dtype=float)
@@ -334,7 +332,6 @@ class SceneNodes:
             or not np.all(np.isfinite(state.wrench_pbar))
         ):
             self.wrench.visible = False
-            self._set_label("")
             return
         w = np.asarray(state.wrench_pbar, dtype=float)
         fn = float(np.linalg.norm(w[:3]))
@@ -345,17 +342,6 @@ class SceneNodes:
         pts = np.array([[o, o + f_world], [o, o + m_world]], dtype=np.float32)
         self.wrench.points = pts
         self.wrench.visible = True
-        if fn >= WRENCH_MIN_N:
-            self.wrench_label.position = o + f_world
-        self._set_label(f"|F| {fn:.1f} N" if fn >= WRENCH_MIN_N else "")
-
-    def _set_label(self, text: str) -> None:
-        if text == self._label_text:
-            return
-        self._label_text = text
-        if text:
-            self.wrench_label.text = text
-        self.wrench_label.visible = bool(text)
 
     def _update_contacts(self, state: FrameState) -> None:
         cp, cf = state.contact_pos, state.contact_force
@@ -377,7 +363,6 @@ class SceneNodes:
             *self.bodies.values(),
             self.pbar,
             self.wrench,
-            self.wrench_label,
             self.contacts,
         ]:
             h.remove()

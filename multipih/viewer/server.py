@@ -75,6 +75,19 @@ def start_server(
     return srv
 
 
+def run_javascript(server: viser.ViserServer, source: str) -> None:
+    """Run ``source`` in every browser of ``server``, now and when one connects later, and in
+    its scene recordings (the HTML export).
+
+    viser 1.1.1 has no public call for this; its ``RunJavascriptMessage`` (how it loads
+    plotly.js) does it, and is never culled from the server's message buffer: send a source
+    once per server, never per frame.
+    """
+    from viser import _messages
+
+    server._websock_server.queue_message(_messages.RunJavascriptMessage(source=source))
+
+
 def url_of(server: viser.ViserServer) -> str:
     host = server.get_host()
     shown = "127.0.0.1" if host in ("0.0.0.0", "") else host
@@ -88,6 +101,7 @@ __all__ = [
     "DEFAULT_PORT",
     "ViewerError",
     "check_bindable",
+    "run_javascript",
     "start_server",
     "url_of",
 ]
