@@ -138,7 +138,8 @@ def test_timeline_helpers(staged: Episode) -> None:
     theta = plots[-1].series["θ estimate"]
     assert np.isnan(theta[0]) and theta[-1] == pytest.approx(np.degrees(0.001))
     md = tl.summary_markdown(staged.meta, staged.n_steps)
-    assert f"**Outcome: {staged.outcome['kind']}**" in md and "tilt_estimate" in md
+    assert f"**Outcome: {staged.outcome['kind']}**" in md and "θ estimate: θ̂" in md
+    assert "theta_deg=" in md and "theta_rad" not in md  # degrees, as the readout
 
 
 def test_empty_series_are_accepted(viewer_episodes: Path) -> None:

@@ -126,8 +126,8 @@ def _peg_z(viewer: Any) -> float:
 
 def test_page_connects(viewer: Any, browser: Browser) -> None:
     _client(viewer)
-    browser.page.get_by_text("multipih view").first.wait_for(timeout=20_000)
-    browser.page.get_by_role("button", name="Play").wait_for(timeout=20_000)
+    browser.page.get_by_text("multipih view").first.wait_for(timeout=90_000)
+    browser.page.get_by_role("button", name="Play").wait_for(timeout=90_000)
 
 
 def test_scene_renders_with_the_peg_colours(viewer: Any, browser: Browser, artifacts: Path) -> None:
@@ -170,6 +170,255 @@ def test_slider_and_play_from_the_browser_move_the_scene(viewer: Any, browser: B
     page.get_by_role("button", name="Pause").click()
     wait_for(lambda: not viewer.playing, what="pause")
     assert _peg_z(viewer) < z0
+
+
+STATE = "JSON.stringify(window.multipihStory ? window.multipihStory.state : null)"
+
+
+@pytest.fixture(autouse=True)
+def _patient(browser: Browser) -> None:
+    """Software WebGL on a shared 2-core machine can stall the page for tens of seconds."""
+    browser.page.set_default_timeout(90_000)
+
+
+def _story(page: Any) -> dict[str, Any]:
+    import json
+
+    return json.loads(page.evaluate(STATE) or "null") or {}
+
+
+def _wait_story(page: Any, cond: str, timeout_ms: int = 90_000) -> None:
+    page.wait_for_function(
+        f"(() => {{ const s = window.multipihStory && window.multipihStory.state; "
+        f"return !!s && ({cond}); }})()",
+        timeout=timeout_ms,
+    )
+
+
+def _cursors(page: Any) -> list[float]:
+    """The left edge [px] of every plot's time cursor."""
+    return page.evaluate(
+        "Array.from(document.querySelectorAll('.multipih-story-root .ms-cursor'))"
+        ".map(c => parseFloat(c.style.left))"
+    )
+
+
+def _plot_x(page: Any, plot: int, t: float) -> float:
+    """Where time t is drawn on plot ``plot`` (0 is the stage strip), from the panel's boxes."""
+    return page.evaluate(
+        """([i, t]) => {
+          const P = JSON.parse(document.querySelector('script.multipih-story-data').textContent);
+          const wrap = document.querySelectorAll('.multipih-story-root .ms-plot')[i];
+          const w = wrap.querySelector('canvas').clientWidth, l = i ? 42 : 6, r = 8;
+          return l + (t - P.t0) / (P.t1 - P.t0) * (w - l - r);
+        }""",
+        [plot, t],
+    )
+
+
+def test_the_time_cursor_follows_the_slider(viewer: Any, browser: Browser) -> None:
+    page = browser.page
+    _client(viewer)
+    viewer.set_playing(False)
+    _wait_story(page, "s.plots >= 5 && s.k >= 0")
+    n_plots = len(page.locator(".multipih-story-root canvas").all())
+    assert n_plots == 6, "the stage strip and five plots"
+    slider_input = page.locator("input[inputmode='numeric'], input[inputmode='decimal']").first
+    xs = []
+    for k in (30, 150):
+        slider_input.fill(str(k))  # the number box sends each change
+        wait_for(lambda k=k: viewer.frame == k, timeout_s=60.0, what=f"frame {k} on the server")
+        _wait_story(page, f"s.k == {k}")
+        cur = _cursors(page)
+        assert len(cur) == n_plots
+        t = float(viewer.episode["t_s"][k])
+        for i, x in enumerate(cur):
+            assert x == pytest.approx(_plot_x(page, i, t), abs=1.5), (i, x)
+        xs.append(cur[1])
+    assert xs[1] > xs[0] + 20, "the cursor did not move right with the slider"
+
+
+def test_a_click_on_a_plot_seeks(viewer: Any, browser: Browser) -> None:
+    page = browser.page
+    _client(viewer)
+    viewer.set_playing(False)
+    viewer.slider.value = 0
+    _wait_story(page, "s.k == 0")
+    events0, seeks0 = viewer.client_events, _story(page)["seeks"]
+    canvas = page.locator(".multipih-story-root canvas").nth(1)  # the force plot
+    canvas.scroll_into_view_if_needed()
+    box = canvas.bounding_box()
+    assert box is not None
+    ep = viewer.episode
+    t0, t1 = float(ep["t_s"][0]), float(ep["t_s"][-1])
+    x = 42 + 0.75 * (box["width"] - 42 - 8)
+    canvas.click(position={"x": x, "y": box["height"] / 2})
+    want_t = t0 + 0.75 * (t1 - t0)
+    wait_for(lambda: viewer.frame > 0, timeout_s=60.0, what="the click to move the frame")
+    assert viewer.client_events > events0 and _story(page)["seeks"] == seeks0 + 1
+    got_t = float(ep["t_s"][viewer.frame])
+    assert got_t == pytest.approx(want_t, abs=0.02 * (t1 - t0))
+    _wait_story(page, f"s.k == {viewer.frame}")
+
+
+def test_the_stage_bands_are_on_the_strip_the_plots_and_the_slider(
+    viewer: Any, browser: Browser
+) -> None:
+    page = browser.page
+    _client(viewer)
+    _wait_story(page, "s.plots >= 5")
+    stages = viewer.story.spans
+    assert [sp.name for sp in stages] == ["contact_adjustment", "estimation", "insertion"]
+    # the strip's pixel in the middle of each stage has that stage's colour
+    for sp in stages:
+        t = (sp.t0_s + sp.t1_s) / 2
+        x = _plot_x(page, 0, t)
+        rgb = page.evaluate(
+            """([x]) => {
+              const cv = document.querySelector('.multipih-story-root canvas');
+              const d = window.devicePixelRatio || 1;
+              return Array.from(cv.getContext('2d').getImageData(Math.round(x * d),
+                Math.round(24 * d), 1, 1).data).slice(0, 3);
+            }""",
+            [x],
+        )
+        want = np.array([int(sp.color[i : i + 2], 16) for i in (1, 3, 5)])
+        blended = 0.55 * want + 0.45 * 255  # drawn at alpha 0.55 on white
+        assert np.abs(np.array(rgb) - blended).max() < 25, (sp.name, rgb, blended)
+    # and behind the frame slider's track
+    page.wait_for_function(
+        "Array.from(document.querySelectorAll('.mantine-Slider-track'))"
+        ".some(t => (t.style.backgroundImage || '').includes('linear-gradient'))",
+        timeout=90_000,
+    )
+    titles = page.evaluate(
+        "JSON.parse(document.querySelector('script.multipih-story-data').textContent)"
+        ".events.map(e => e.name)"
+    )
+    assert any(t.startswith("θ estimate") for t in titles), titles
+    page.get_by_text("▼ ", exact=False).first.wait_for(timeout=90_000)  # the named event list
+
+
+def test_next_event_says_where_it_landed(viewer: Any, browser: Browser) -> None:
+    page = browser.page
+    _client(viewer)
+    viewer.set_playing(False)
+    viewer.slider.value = 70
+    events0 = viewer.client_events
+    page.get_by_role("button", name="Next event ▶").click()
+    wait_for(lambda: viewer.frame == 100, timeout_s=60.0, what="the jump to the θ estimate")
+    assert viewer.client_events > events0
+    page.locator(".multipih-readout", has_text="at: θ estimate").wait_for(timeout=90_000)
+
+
+def test_a_camera_preset_moves_the_browsers_camera(viewer: Any, browser: Browser) -> None:
+    page = browser.page
+    client = _client(viewer)
+    before = np.array(client.camera.position)
+    from multipih.viewer.draw import camera_preset
+
+    want, _ = camera_preset(viewer.nodes.model, "side", viewer.episode["q"][max(viewer.frame, 0)])
+    assert np.linalg.norm(want - before) > 0.02, "pick a preset away from the current view"
+    events0 = viewer.client_events
+    page.get_by_role("button", name="side", exact=True).click()
+    wait_for(lambda: viewer.camera_name == "side", timeout_s=60.0, what="the preset")
+    assert viewer.client_events > events0
+    wait_for(
+        lambda: np.linalg.norm(np.array(client.camera.position) - want) < 5e-3,
+        timeout_s=45.0,
+        what="the browser's camera to report the side view",
+    )
+    page.get_by_role("button", name="front", exact=True).click()
+    wait_for(lambda: viewer.camera_name == "front", what="back to the front view")
+
+
+def test_the_see_through_hole_plate_toggle(viewer: Any, browser: Browser) -> None:
+    page = browser.page
+    _client(viewer)
+    hole = [
+        viewer.nodes.meshes[i]
+        for i, bm in enumerate(viewer.nodes.model.meshes)
+        if bm.body == "hole_plate"
+    ]
+    assert hole and all(h.opacity is None for h in hole)
+    events0 = viewer.client_events
+    page.get_by_role("tab", name="Display").click()
+    box = page.get_by_label("See-through hole plate")
+    box.check()
+    wait_for(lambda: all(h.opacity == 0.25 for h in hole), timeout_s=60.0, what="see-through")
+    assert viewer.client_events > events0
+    box.uncheck()
+    wait_for(lambda: all(h.opacity is None for h in hole), what="the hole plate opaque again")
+    page.get_by_role("tab", name="Plots").click()
+
+
+def test_the_plate_at_the_estimate_appears_after_it(viewer: Any, browser: Browser) -> None:
+    page = browser.page
+    _client(viewer)
+    viewer.set_playing(False)
+    viewer.slider.value = 50  # before the θ estimate (frame 100)
+    _wait_story(page, "s.k == 50")
+    assert viewer.nodes.ghost is None
+    page.locator(".multipih-readout", has_text="no estimate yet").wait_for(timeout=90_000)
+    viewer.slider.value = 130  # in stage 3, after it
+    _wait_story(page, "s.k == 130")
+    ghost = viewer.nodes.ghost
+    assert ghost is not None and ghost.visible
+    page.locator(".multipih-readout", has_text="θ̂").wait_for(timeout=90_000)
+    # tilted by θ̂ − θ = 0.001 rad about y relative to the true plate (test episode)
+    from multipih.viewer.scene import SceneModel
+
+    model: SceneModel = viewer.nodes.model
+    T_est = model.T_tool_plate(0.001 + viewer.story.theta_truth_rad)
+    T_true = model.T_tool_plate(viewer.story.theta_truth_rad)
+    assert T_est is not None and T_true is not None
+    np.testing.assert_allclose(ghost.position, T_est[:3, 3], atol=1e-9)
+    R = T_true[:3, :3].T @ T_est[:3, :3]
+    assert np.degrees(np.arccos(np.clip((np.trace(R) - 1) / 2, -1, 1))) == pytest.approx(
+        np.degrees(0.001), abs=1e-6
+    )
+
+
+def test_the_export_shows_the_story_offline(
+    viewer: Any, browser: Browser, tmp_path: Path, artifacts: Path
+) -> None:
+    from multipih.experiment.episode import Episode
+    from multipih.viewer.export import export_html
+
+    out = export_html(Episode.load(viewer.entries[0].path), tmp_path / "replay.html", fps=10)
+    page = browser.page.context.new_page()
+    blocked: list[str] = []
+
+    def route(r: Any) -> None:
+        if r.request.url.startswith(("file:", "data:", "blob:")):
+            r.continue_()
+        else:
+            blocked.append(r.request.url)
+            r.abort()
+
+    page.route("**/*", route)
+    try:
+        page.goto(out.resolve().as_uri())
+        _wait_story(page, "s.mode == 'export' && s.plots >= 5 && s.k >= 0", 60_000)
+        panel = page.locator("#multipih-story-panel")
+        assert panel.locator("canvas").count() == 6
+        panel.locator(".multipih-readout", has_text="t = ").wait_for(timeout=90_000)
+        assert "success" in panel.inner_text() or "aborted" in panel.inner_text()
+        page.wait_for_function(
+            "Array.from(document.querySelectorAll('.mantine-Slider-track'))"
+            ".some(t => (t.style.backgroundImage || '').includes('linear-gradient'))",
+            timeout=90_000,
+        )
+        # a click on the last plot seeks the play bar
+        cv = panel.locator("canvas").nth(5)
+        cv.scroll_into_view_if_needed()
+        bb = cv.bounding_box()
+        assert bb is not None
+        cv.click(position={"x": 42 + 0.8 * (bb["width"] - 50), "y": bb["height"] / 2})
+        _wait_story(page, "s.seeks >= 1 && s.k > 100", 60_000)
+        assert not blocked, blocked
+    finally:
+        page.close()
 
 
 def test_the_picker_switches_episodes(viewer: Any, browser: Browser) -> None:
