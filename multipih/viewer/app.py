@@ -145,8 +145,7 @@ class EpisodeViewer:
         self._camera: tuple[np.ndarray, np.ndarray] | None = None
         self._follow_offset = np.zeros(3)
         self._model_key = ""
-        self._estimate_shown = -1
-        self._next_label = ""
+        self._ghost_theta: float | None = None
         self._build_gui()
         self._set_episode(0, self.episode)
         self._stop = threading.Event()
@@ -384,7 +383,7 @@ class EpisodeViewer:
                     self._aim(pos, look)
             self.nodes.seated_m = story.seated_m
             self.nodes.set_ghost(None)
-            self._estimate_shown = -1
+            self._ghost_theta = None
             self.episode = ep
             self.story = story
             self.index = index
@@ -444,10 +443,10 @@ class EpisodeViewer:
                 return 0.0
             self.frame = k
             est = story.estimate_index(k)
-            if est != self._estimate_shown:
-                self._estimate_shown = est
-                th = story.theta_hat_rad(k)
-                T = None if th is None else self.nodes.model.T_tool_plate(th)
+            th = story.theta_hat_rad(k)
+            if th is not None and th != self._ghost_theta:  # built once per estimate, then shown
+                self._ghost_theta = th
+                T = self.nodes.model.T_tool_plate(th)
                 self.nodes.set_ghost(T, self.nodes.model.site_parent("peg_nominal") or "tool")
             state = episode_frame(ep, k)
             state.ghost = est > 0

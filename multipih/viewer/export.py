@@ -135,18 +135,17 @@ def export_html(
             ks = np.append(ks, n - 1) if ks[-1] != n - 1 else ks
         else:
             ks = np.zeros(min(n, 1), dtype=int)
-        shown = -1
+        shown: float | None = None
         if n:
             source = STORY_JS + "\nwindow.multipihStory.install("
             source += _story_config(story, ks, _readouts(story, model, ks), frame_dt) + ");"
             run_javascript(server, source)
         for k in ks:
             est = story.estimate_index(int(k))
-            if est != shown:
-                shown = est
-                th = story.theta_hat_rad(int(k))
-                T = None if th is None else model.T_tool_plate(th)
-                nodes.set_ghost(T, model.site_parent("peg_nominal") or "tool")
+            th = story.theta_hat_rad(int(k))
+            if th is not None and th != shown:
+                shown = th
+                nodes.set_ghost(model.T_tool_plate(th), model.site_parent("peg_nominal") or "tool")
             state = episode_frame(episode, int(k))
             state.ghost = est > 0
             nodes.update(state)
