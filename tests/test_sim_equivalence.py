@@ -1,0 +1,71 @@
+"""The simulator's trajectory is bit-identical to the recorded reference (``tests/sim_reference.py``).
+
+The reference was recorded before ``Sim.step`` and ``EpisodeRecorder.record`` were made lean
+(commit d58228b); every array — the episode file's, the observations', MuJoCo's state, the
+ground truth and its contact lists — must come out exactly equal (``np.array_equal``, no
+tolerance). The committed results under ``results/`` depend on it.
+
+The whole demo episode (both drives, through stages 2 and 3, ~21k steps) is checked against
+SHA-256 digests when ``MULTIPIH_FULL_EQUIVALENCE=1`` (about a minute).
+"""
+
+from __future__ import annotations
+
+import json
+import os
+
+import numpy as np
+import pytest
+
+from tests.sim_reference import (
+    REFERENCE_FULL_JSON,
+    REFERENCE_NPZ,
+    SHORT,
+    digest,
+    run_reference,
+)
+
+
+def _same(a: np.ndarray, b: np.ndarray) -> bool:
+    """Exactly equal: dtype, shape and every value (NaN where the reference has NaN)."""
+    nan_ok = a.dtype.kind in "fc"
+    return a.dtype == b.dtype and a.shape == b.shape and np.array_equal(a, b, equal_nan=nan_ok)
+
+
+def _first_difference(a: np.ndarray, b: np.ndarray) -> str:
+    if a.dtype != b.dtype or a.shape != b.shape:
+        return f"{a.dtype} {a.shape} != reference {b.dtype} {b.shape}"
+    if a.ndim == 0:
+        return f"{a!r} != reference {b!r}"
+    same = (a == b) | (np.isnan(a) & np.isnan(b)) if a.dtype.kind in "fc" else a == b
+    bad = np.flatnonzero(~np.all(same.reshape(len(a), -1), axis=1))
+    i = int(bad[0])
+    return f"{bad.size} rows differ, first row {i}: {a[i]!r} vs reference {b[i]!r}"
+
+
+@pytest.mark.parametrize(("drive", "t_end_s"), SHORT, ids=[d for d, _ in SHORT])
+def test_the_demo_episode_start_is_bit_identical_to_the_reference(
+    drive: str, t_end_s: float
+) -> None:
+    with np.load(REFERENCE_NPZ) as z:
+        ref = {k.split("/", 1)[1]: z[k] for k in z.files if k.startswith(f"{drive}/")}
+    alias = json.loads(str(ref.pop("_aliases")))
+    new = run_reference(drive, t_end_s)
+    assert set(new) == set(ref) | set(alias)
+    for k, same_as in alias.items():
+        assert _same(new[k], new[same_as]), f"{k} no longer equals {same_as}"
+    wrong = {k: _first_difference(new[k], ref[k]) for k in ref if not _same(new[k], ref[k])}
+    assert not wrong, "\n".join(f"{k}: {v}" for k, v in wrong.items())
+
+
+@pytest.mark.skipif(
+    os.environ.get("MULTIPIH_FULL_EQUIVALENCE") != "1",
+    reason="the whole demo episodes take about a minute: set MULTIPIH_FULL_EQUIVALENCE=1",
+)
+@pytest.mark.parametrize("drive", ["ur5e", "wrist"])
+def test_the_whole_demo_episode_is_bit_identical_to_the_reference(drive: str) -> None:
+    ref = json.loads(REFERENCE_FULL_JSON.read_text())[drive]
+    new = run_reference(drive, None)
+    assert str(new["outcome"]) == ref["_outcome"]
+    wrong = [k for k in sorted(new) if digest(new[k]) != ref[k]]
+    assert not wrong, f"arrays that differ from the reference: {wrong}"
