@@ -1,4 +1,4 @@
-"""The simulator's trajectory is bit-identical to the recorded reference (``tests/sim_reference.py``).
+"""The simulator's trajectory is bit-identical to the recorded reference (tests/sim_reference.py).
 
 The reference was recorded before ``Sim.step`` and ``EpisodeRecorder.record`` were made lean
 (commit d58228b); every array — the episode file's, the observations', MuJoCo's state, the
