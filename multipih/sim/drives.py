@@ -85,15 +85,14 @@ class UR5eDrive:
 
     def servo_targets(self, T_world_flange: np.ndarray, q_ref: np.ndarray) -> np.ndarray:
         try:
-            q = self.kin.ik_step(T_world_flange, q_ref)
+            q, err = self.kin.ik_step_checked(T_world_flange, q_ref)
         except KinematicsError as exc:
             if "joint limits" in str(exc):
                 raise KinematicsError(f"joint limit: {exc}") from None
             raise
         # one damped step per period: if it did not reach the target, the arm is near a
-        # singularity or the target jumped — an IK failure, not a silent lag
-        T = self.kin.fk(q)
-        err = float(np.linalg.norm(T[:3, 3] - T_world_flange[:3, 3]))
+        # singularity or the target jumped — an IK failure, not a silent lag (err is the
+        # flange position error at q, as from fk(q))
         if err > 1e-5:
             raise KinematicsError(f"IK step left {err * 1e3:.3f} mm of error (singularity or jump)")
         return q

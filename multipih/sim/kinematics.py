@@ -152,6 +152,10 @@ class ArmKinematics:
         self._fast = self._identity_order and self._model.nq == self._n
         self._A_buf = np.empty((6, 6))
         self._lam_eye = self._step_damping * np.eye(6)
+        # the joint angles (bytes) at which ``_data`` holds computeJointJacobians' results,
+        # left there by ``ik_step_checked`` for the next control step; None when any other
+        # method has used ``_data`` since
+        self._jac_key: bytes | None = None
 
         self._frame_ids: dict[str, int] = {}
         self._bad_frames: dict[str, str] = {}
@@ -443,6 +447,7 @@ class ArmKinematics:
             frame: site or body name; the flange when None.
         """
         qv = self._check_q(q)
+        self._jac_key = None
         oMf = self._pose_pin(self._to_pin_q(qv), self._frame_id(frame))
         if self._C_is_identity:
             return oMf.homogeneous
@@ -455,6 +460,7 @@ class ArmKinematics:
         angular velocity [rad/s per rad/s], both in world axes; columns in ``joint_names`` order.
         """
         qv = self._check_q(q)
+        self._jac_key = None
         J = pin.computeFrameJacobian(
             self._model, self._data, self._to_pin_q(qv), self._frame_id(frame), _LWA
         )
@@ -501,6 +507,7 @@ class ArmKinematics:
         fid = self._frame_id(frame)
         oMdes = self._target_pin(T)
         model, data = self._model, self._data
+        self._jac_key = None
         q = q0.copy()
         best_q, best_err = q.copy(), math.inf
         stall = 0
@@ -626,8 +633,14 @@ class ArmKinematics:
         model, data = self._model, self._data
         fast = self._fast
         A, lam_eye = self._A_buf, self._lam_eye
+        # the previous ik_step_checked left the Jacobians at its q_next in _data: when that is
+        # this q_current, they need no recomputing (the same call on the same q)
+        cached = self._jac_key is not None and self._jac_key == q.tobytes()
+        self._jac_key = None
         for _ in range(self._step_iterations):
-            pin.computeJointJacobians(model, data, q if fast else self._to_pin_q(q))
+            if not cached:
+                pin.computeJointJacobians(model, data, q if fast else self._to_pin_q(q))
+            cached = False
             err = pin.log6(pin.updateFramePlacement(model, data, fid).actInv(oMdes)).vector
             J = pin.getFrameJacobian(model, data, fid, _LOCAL)
             if not fast:
@@ -649,6 +662,29 @@ class ArmKinematics:
                 )
             )
         return q
+
+    def ik_step_checked(self, T_world_target: Any, q_current: Any) -> tuple[np.ndarray, float]:
+        """``ik_step`` for the flange, and the flange's position error at ``q_next`` [m].
+
+        The error is ``|fk(q_next)[:3, 3] − T_world_target[:3, 3]|`` (the same numbers as
+        ``fk``), from one ``computeJointJacobians`` at ``q_next`` whose Jacobians are kept for
+        the next control step's ``ik_step`` (which would compute them at the same q) — one
+        kinematics pass per control step instead of two.
+
+        Raises:
+            KinematicsError: as ``ik_step``.
+        """
+        q = self.ik_step(T_world_target, q_current)
+        model, data = self._model, self._data
+        pin.computeJointJacobians(model, data, q if self._fast else self._to_pin_q(q))
+        oMf = pin.updateFramePlacement(model, data, self._flange_id)
+        p = oMf.translation if self._C_is_identity else (self._C * oMf).translation
+        self._jac_key = q.tobytes()
+        T = T_world_target
+        dx = float(p[0] - T[0, 3])
+        dy = float(p[1] - T[1, 3])
+        dz = float(p[2] - T[2, 3])
+        return q, math.sqrt(dx * dx + dy * dy + dz * dz)
 
 
 def _load_spec(mjcf: str | os.PathLike[str]) -> mujoco.MjSpec:

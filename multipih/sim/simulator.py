@@ -54,6 +54,16 @@ def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     )
 
 
+_LAST_ROW = np.array([0.0, 0.0, 0.0, 1.0])
+
+
+def _as_slice(idx: np.ndarray) -> slice | np.ndarray:
+    """A contiguous ascending index array as a slice (a cheaper view), else itself."""
+    if idx.size and np.array_equal(idx, np.arange(idx[0], idx[0] + idx.size)):
+        return slice(int(idx[0]), int(idx[0]) + int(idx.size))
+    return idx
+
+
 #: a tip centre this far below the top face must be in a hole (else it went through the plate)
 _THROUGH_DEPTH_M = 1e-3
 
@@ -114,6 +124,13 @@ class Sim:
         self._outcome = Outcome(OutcomeKind.ABORTED, 0.0, "not reset")
         self._full_depth_t_s: float | None = None
         self._deviation = InitialDeviation()
+        # per-state caches (the true wrench, the peg state): valid while _cache_id equals
+        # _state_id, which every reset and step advances — Sim is the only place that steps
+        # the physics, so nothing else changes the state they were computed from
+        self._state_id = 0
+        self._cache_id = -1
+        self._w_true_ft = np.zeros(6)
+        self._peg_cache: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
 
     # -- setup -----------------------------------------------------------------------------
 
@@ -141,6 +158,9 @@ class Sim:
         self._tadr = int(m.sensor_adr[ts])
         self._tool_mass = float(m.body_subtreemass[self._bid_tool])
         self._gravity = np.array(m.opt.gravity)
+        self._fg_world = self._tool_mass * self._gravity
+        self._qsl = _as_slice(self._qadr)
+        self._dsl = _as_slice(self._dadr)
         self._peg_geoms = np.array(
             [
                 mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, f"peg{k}")
@@ -188,6 +208,9 @@ class Sim:
         self._box_t_hi = np.array(t_centre) + np.array(t_half)
         self._box_aff = m.geom_conaffinity[self._box_ids].copy()
         self._cull_every = 4  # control steps between culling tests
+        self._through_reach = (
+            self.peg_set.hole_radius_m + self.peg_set.chamfer_mm * 1e-3 + 5e-4
+        )
         self._roots_b = np.column_stack([self.peg_set.layout_m, np.zeros(self.peg_set.n_pegs)])
         T_tool_pbar = self.info.T_tool_pbar
         self._R_pbar_ft = T_tool_pbar[:3, :3].T  # ft site frame == tool frame
@@ -265,6 +288,7 @@ class Sim:
         m.body_quat[self._bid_holes] = quat_from_matrix(T_world_hb[:3, :3])
         self._T_world_hb_true = T_world_hb
         self._T_world_h_true = T_world_h
+        self._T_h_world_true = inv_T(T_world_h)
         self._holes_world = self._holes_hb @ T_world_hb[:3, :3].T + T_world_hb[:3, 3]
         self._z_holes = T_world_hb[:3, 2].copy()
         # start pose of the robot
@@ -292,7 +316,11 @@ class Sim:
         self._warn0 = self._warning_count()
         self._T_cmd = T_start.copy()
         self._q_cmd = q.copy()
-        self.sensor.reset(self._rng, initial=self._true_wrench_ft())
+        self._state_id += 1
+        self._cache_id = self._state_id
+        self._w_true_ft = self._true_wrench_ft()
+        self._peg_cache = None
+        self.sensor.reset(self._rng, initial=self._w_true_ft)
         self._outcome = Outcome(OutcomeKind.RUNNING, 0.0)
         self._full_depth_t_s = None
         self._steps = 0
@@ -329,8 +357,15 @@ class Sim:
         sensor = self.sensor
         for _ in range(self.n_substeps):
             mujoco.mj_step(m, d)
-            sensor.update(self._true_wrench_ft())
+            w_true = self._true_wrench_ft()
+            sensor.update(w_true)
         self._steps += 1
+        # the truth of this state, computed once and shared (ground_truth() and the recorder
+        # read it back): the last substep's true wrench; the peg state is filled in by _check
+        self._state_id += 1
+        self._cache_id = self._state_id
+        self._w_true_ft = w_true
+        self._peg_cache = None
         obs = self._observe()
         self._check(obs)
         return obs
@@ -444,27 +479,31 @@ class Sim:
     def _true_wrench_ft(self) -> np.ndarray:
         """The tared wrench the environment exerts on the tool (sensor frame, about its origin)."""
         d = self.data
-        raw_f = d.sensordata[self._fadr : self._fadr + 3]
-        raw_t = d.sensordata[self._tadr : self._tadr + 3]
-        R = d.site_xmat[self._sid_ft].reshape(3, 3)
-        fg_world = self._tool_mass * self._gravity
+        sd = d.sensordata
+        fa, ta = self._fadr, self._tadr
+        R_T = d.site_xmat[self._sid_ft].reshape(3, 3).T
+        fg_world = self._fg_world
         r = d.subtree_com[self._bid_tool] - d.site_xpos[self._sid_ft]
         tg_world = _cross(r, fg_world)
         out = np.empty(6)
-        out[:3] = -raw_f - R.T @ fg_world
-        out[3:] = -raw_t - R.T @ tg_world
+        out[:3] = -sd[fa : fa + 3] - R_T @ fg_world
+        out[3:] = -sd[ta : ta + 3] - R_T @ tg_world
         return out
 
     def _to_pbar(self, w_ft: np.ndarray) -> np.ndarray:
-        f = self._R_pbar_ft @ w_ft[:3]
-        t = self._R_pbar_ft @ w_ft[3:] + _cross(self._p_pbar_ft, f)
-        return np.concatenate([f, t])
+        R = self._R_pbar_ft
+        out = np.empty(6)
+        f = R @ w_ft[:3]
+        out[:3] = f
+        out[3:] = R @ w_ft[3:] + _cross(self._p_pbar_ft, f)
+        return out
 
     def _body_T(self, bid: int) -> np.ndarray:
         """A body's world pose from MuJoCo's kinematics, 4x4 (a new array)."""
-        T = np.eye(4)
+        T = np.empty((4, 4))
         T[:3, :3] = self.data.xmat[bid].reshape(3, 3)
         T[:3, 3] = self.data.xpos[bid]
+        T[3] = _LAST_ROW
         return T
 
     def _observe(self) -> Observation:
@@ -472,36 +511,52 @@ class Sim:
         T_flange = self._body_T(self._bid_flange)
         return Observation(
             t_s=float(d.time),
-            wrench_pbar=self._to_pbar(self.sensor.reading),
+            wrench_pbar=self._to_pbar(self.sensor._held),
             T_world_flange=T_flange,
             T_world_pbar=T_flange @ self.info.T_flange_pbar,
-            q=d.qpos[self._qadr].copy(),
-            qd=d.qvel[self._dadr].copy(),
+            q=d.qpos[self._qsl].copy(),
+            qd=d.qvel[self._dsl].copy(),
         )
 
     def _warning_count(self) -> int:
         return int(self.data.warning.number[_WARNING_IDS].sum())
 
-    def _peg_state(self) -> tuple[np.ndarray, np.ndarray]:
+    def _peg_tips(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Tip centres (world), their offsets to the holes' top centres, and the depths —
+        computed once per state (cached until the next reset or step)."""
+        if self._peg_cache is not None and self._cache_id == self._state_id:
+            return self._peg_cache
         d = self.data
         R = d.xmat[self._bid_plate].reshape(3, 3)
         tips = self._tips_b @ R.T + d.xpos[self._bid_plate]
         rel = self._holes_world - tips
         depth = rel @ self._z_holes
+        self._peg_cache = (tips, rel, depth)
+        return self._peg_cache
+
+    def _peg_state(self) -> tuple[np.ndarray, np.ndarray]:
+        """Per peg: depth below its hole's top face and distance from its axis (new arrays)."""
+        _, rel, depth = self._peg_tips()
         lateral = np.linalg.norm(rel - np.outer(depth, self._z_holes), axis=1)
-        return depth, lateral
+        return depth.copy(), lateral
 
     def _through_the_top_face(self, depth: np.ndarray) -> int | None:
         """The first peg whose tip centre is below the top face while no hole is under it
         (farther than R + chamfer + 0.5 mm from every hole's axis), else ``None``."""
-        d = self.data
-        R = d.xmat[self._bid_plate].reshape(3, 3)
-        tips = self._tips_b @ R.T + d.xpos[self._bid_plate]
+        tips, rel_own, _ = self._peg_tips()
+        reach = self._through_reach
+        deep = depth > _THROUGH_DEPTH_M
+        # a peg within reach of its own hole's axis is above a hole: only the others need the
+        # distance to every hole (with a margin far above rounding, so the decision is the
+        # full test's)
+        lat_own = rel_own - np.outer(depth, self._z_holes)
+        own_ok = (lat_own * lat_own).sum(axis=1) < (reach - 1e-9) ** 2
+        if not (deep & ~own_ok).any():
+            return None
         rel = self._holes_world[None, :, :] - tips[:, None, :]
         along = rel @ self._z_holes
         lateral = np.linalg.norm(rel - along[..., None] * self._z_holes, axis=2).min(axis=1)
-        reach = self.peg_set.hole_radius_m + self.peg_set.chamfer_mm * 1e-3 + 5e-4
-        bad = np.flatnonzero((depth > _THROUGH_DEPTH_M) & (lateral > reach))
+        bad = np.flatnonzero(deep & (lateral > reach))
         return int(bad[0]) if bad.size else None
 
     def _max_penetration(self) -> float:
@@ -531,7 +586,7 @@ class Sim:
                 OutcomeKind.SENSOR_FAULT, t, "non-finite F/T reading (dropout or fault)"
             )
             return
-        if self.sensor.saturated(self.sensor.reading):
+        if self.sensor.saturated(self.sensor._held):
             self._outcome = Outcome(OutcomeKind.SENSOR_FAULT, t, "F/T reading saturated")
             return
         fn = math.sqrt(float(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]))
@@ -540,7 +595,7 @@ class Sim:
                 OutcomeKind.FORCE_LIMIT, t, f"|f| = {fn:.1f} N > {cfg.force_limit_n:.1f} N"
             )
             return
-        depth, _ = self._peg_state()
+        _, _, depth = self._peg_tips()
         if float(depth.max()) > _THROUGH_DEPTH_M:
             k = self._through_the_top_face(depth)
             if k is not None:
@@ -594,6 +649,7 @@ class Sim:
         T_world_p = self._body_T(self._bid_plate) @ self.info.T_b_p
         T_world_h = self._T_world_h_true
         depth, lateral = self._peg_state()
+        w_ft = self._w_true_ft if self._cache_id == self._state_id else self._true_wrench_ft()
         contacts: list[Contact] = []
         if with_contacts:
             f6 = np.zeros(6)
@@ -616,10 +672,10 @@ class Sim:
             deviation=self._deviation,
             T_world_p=T_world_p,
             T_world_h=T_world_h.copy(),
-            T_h_p=inv_T(T_world_h) @ T_world_p,
+            T_h_p=self._T_h_world_true @ T_world_p,
             peg_depth_m=depth,
             peg_lateral_m=lateral,
             max_penetration_m=self._max_penetration(),
-            wrench_true_pbar=self._to_pbar(self._true_wrench_ft()),
+            wrench_true_pbar=self._to_pbar(w_ft),
             contacts=tuple(contacts),
         )
