@@ -77,6 +77,12 @@ class SensorModel:
         self._res = np.asarray(config.resolution)
         self._range = np.asarray(config.range_abs)
         self._has_res = bool(np.any(self._res > 0))
+        self._res_mask = self._res > 0
+        self._res_all = bool(np.all(self._res_mask))
+        self._res_div = np.where(self._res_mask, self._res, 1.0)
+        self._lo = -self._range
+        self._sat = self._range - 1e-12
+        self._tmp = np.empty(6)
         self._alpha = (
             1.0
             if config.lowpass_hz is None
@@ -112,9 +118,12 @@ class SensorModel:
         self._offset = self._hist[:n].mean(axis=0) if n else self._filt.copy()
 
     def _quantise(self, w: np.ndarray) -> np.ndarray:
+        """To the resolution, rounding half to even (``np.rint`` is ``np.round`` here)."""
         if self._has_res:
-            r = np.where(self._res > 0, self._res, 1.0)
-            w = np.where(self._res > 0, np.round(w / r) * r, w)
+            r = self._res_div
+            q = np.rint(w / r)
+            q *= r
+            w = q if self._res_all else np.where(self._res_mask, q, w)
         return w
 
     _BLOCK = 1024
@@ -130,11 +139,20 @@ class SensorModel:
 
     def update(self, wrench_true: np.ndarray) -> None:
         """Advance one physics step with the true wrench (sensor frame)."""
+        # the same elementwise operations, in the same order, as
+        #   bias += walk·z₁;  noisy = (w + bias) + noise·z₂;  filt += α·(noisy − filt)
+        # into preallocated rows (the noisy sample goes straight into the tare history)
         z = self._draw()
-        self._bias += self._walk * z[:6]
-        noisy = wrench_true + self._bias + self._noise * z[6:]
-        self._filt += self._alpha * (noisy - self._filt)
-        self._hist[self._n_hist % len(self._hist)] = noisy
+        t = self._tmp
+        np.multiply(self._walk, z[:6], out=t)
+        self._bias += t
+        noisy = self._hist[self._n_hist % len(self._hist)]
+        np.add(wrench_true, self._bias, out=noisy)
+        np.multiply(self._noise, z[6:], out=t)
+        noisy += t
+        np.subtract(noisy, self._filt, out=t)
+        t *= self._alpha
+        self._filt += t
         self._n_hist += 1
         self._since_sample += self.dt_s
         if self._since_sample >= self._sample_period - 1e-12:
@@ -142,7 +160,9 @@ class SensorModel:
             if self.config.dropout_prob > 0 and self._rng.random() < self.config.dropout_prob:
                 self._held = np.full(6, np.nan)
             else:
-                w = np.clip(self._filt - self._offset, -self._range, self._range)
+                w = self._filt - self._offset  # np.clip(w, −range, range), as max then min
+                np.maximum(w, self._lo, out=w)
+                np.minimum(w, self._range, out=w)
                 self._held = self._quantise(w)
 
     @property
@@ -150,5 +170,10 @@ class SensorModel:
         """The last sample (a copy)."""
         return self._held.copy()
 
+    @property
+    def held(self) -> np.ndarray:
+        """The last sample itself (no copy; read it, do not keep or change it)."""
+        return self._held
+
     def saturated(self, reading: np.ndarray) -> bool:
-        return bool(np.any(np.abs(reading) >= self._range - 1e-12))
+        return bool((np.abs(reading) >= self._sat).any())

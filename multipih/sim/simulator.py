@@ -159,6 +159,9 @@ class Sim:
         self._tool_mass = float(m.body_subtreemass[self._bid_tool])
         self._gravity = np.array(m.opt.gravity)
         self._fg_world = self._tool_mass * self._gravity
+        self._fg_world_f = tuple(self._fg_world.tolist())
+        self._warn_number = self.data.warning.number  # a view into MjData
+        self._warn_ids = tuple(int(i) for i in _WARNING_IDS)
         self._qsl = _as_slice(self._qadr)
         self._dsl = _as_slice(self._dadr)
         self._peg_geoms = np.array(
@@ -208,10 +211,17 @@ class Sim:
         self._box_t_hi = np.array(t_centre) + np.array(t_half)
         self._box_aff = m.geom_conaffinity[self._box_ids].copy()
         self._cull_every = 4  # control steps between culling tests
-        self._through_reach = (
-            self.peg_set.hole_radius_m + self.peg_set.chamfer_mm * 1e-3 + 5e-4
-        )
+        self._through_reach = self.peg_set.hole_radius_m + self.peg_set.chamfer_mm * 1e-3 + 5e-4
         self._roots_b = np.column_stack([self.peg_set.layout_m, np.zeros(self.peg_set.n_pegs)])
+        self._cull_lever = self.peg_set.peg_length_m + self.peg_set.peg_plate_radius_mm / 1000.0
+        shape = (self.peg_set.n_pegs, len(box_ids))
+        self._cull_buf = {
+            **{k: np.empty(shape) for k in ("pr", "pt", "hi", "lo")},
+            **{k: np.empty(shape, dtype=bool) for k in ("ok", "cond")},
+        }
+        self._reach: np.ndarray | None = None
+        self._obs_T_world_pbar: np.ndarray | None = None
+        self._obs_id = -1
         T_tool_pbar = self.info.T_tool_pbar
         self._R_pbar_ft = T_tool_pbar[:3, :3].T  # ft site frame == tool frame
         self._p_pbar_ft = -T_tool_pbar[:3, :3].T @ T_tool_pbar[:3, 3]
@@ -288,6 +298,7 @@ class Sim:
         m.body_quat[self._bid_holes] = quat_from_matrix(T_world_hb[:3, :3])
         self._T_world_hb_true = T_world_hb
         self._T_world_h_true = T_world_h
+        self._R_hb_T = T_world_hb[:3, :3].T
         self._T_h_world_true = inv_T(T_world_h)
         self._holes_world = self._holes_hb @ T_world_hb[:3, :3].T + T_world_hb[:3, 3]
         self._z_holes = T_world_hb[:3, 2].copy()
@@ -328,6 +339,7 @@ class Sim:
         self._cull_countdown = 0
         self._cull_interval = 1
         m.geom_conaffinity[self._box_ids] = self._box_aff
+        self._reach = None
         return self._observe()
 
     def step(self, command: Command | np.ndarray) -> Observation:
@@ -419,14 +431,20 @@ class Sim:
         return self._T_cmd @ inc
 
     def _cull(self) -> None:
-        """Switch off ring boxes that no peg can reach during the coming control period."""
+        """Switch off ring boxes that no peg can reach during the coming control period.
+
+        The same arithmetic as the first version (the same numpy calls on the same operands,
+        so the same numbers), with preallocated (pegs x boxes) buffers, the flange pose of the
+        last observation (the state it was computed from) and no box test at all when every
+        peg is above the plate."""
         d = self.data
         R = d.xmat[self._bid_plate].reshape(3, 3)
         p = d.xpos[self._bid_plate]
         Thb = self._T_world_hb_true
+        R_hb_T = self._R_hb_T
         # pegs' end centres in the hole-plate frame
-        R_hb = Thb[:3, :3].T @ R
-        p_hb = Thb[:3, :3].T @ (p - Thb[:3, 3])
+        R_hb = R_hb_T @ R
+        p_hb = R_hb_T @ (p - Thb[:3, 3])
         ends = np.vstack([self._roots_b @ R_hb.T, self._tips_b @ R_hb.T]) + p_hb
         if self._prev_ends is None:
             travel = 0.0
@@ -437,58 +455,100 @@ class Sim:
         # how far the pegs may move before the next test: 4x their recent travel over the
         # interval, plus twice the gap between the command and the flange (the servo closes
         # it when a contact lets go) — the gap's translation counts only towards a box
-        T_world_pbar = self._body_T(self._bid_flange) @ self.info.T_flange_pbar
+        if self._obs_T_world_pbar is not None and self._obs_id == self._state_id:
+            T_world_pbar = self._obs_T_world_pbar
+        else:
+            T_world_pbar = self._body_T(self._bid_flange) @ self.info.T_flange_pbar
         gap_T = inv_T(T_world_pbar) @ self._T_cmd
-        gap_hb = Thb[:3, :3].T @ (T_world_pbar[:3, :3] @ gap_T[:3, 3])
-        lever = self.peg_set.peg_length_m + self.peg_set.peg_plate_radius_mm / 1000.0
-        rot_gap = lever * float(np.linalg.norm(so3_log(gap_T[:3, :3])))
+        gap_hb = R_hb_T @ (T_world_pbar[:3, :3] @ gap_T[:3, 3])
+        w = so3_log(gap_T[:3, :3])
+        w0, w1, w2 = float(w[0]), float(w[1]), float(w[2])
+        rot_gap = self._cull_lever * math.sqrt(w0 * w0 + w1 * w1 + w2 * w2)  # = np.linalg.norm
         base = 4.0 * travel * self._cull_every + 2.0 * rot_gap + 1e-5
-        margin_near = base + 2.0 * np.maximum(self._box_n_hb @ gap_hb, 0.0)
-        margin = base + 2.0 * float(np.linalg.norm(gap_hb))
+        g0, g1, g2 = float(gap_hb[0]), float(gap_hb[1]), float(gap_hb[2])
+        margin = base + 2.0 * math.sqrt(g0 * g0 + g1 * g1 + g2 * g2)
         n = self.peg_set.n_pegs
         roots, tips = ends[:n], ends[n:]
         # boxes lie below the top face (z <= 0): clip each axis segment at z_c, the highest a
         # point of the axis can be while its rim still reaches z = margin
         axis = roots - tips
-        length = self.peg_set.peg_length_m
-        tilt_xy = np.sqrt(axis[:, 0] ** 2 + axis[:, 1] ** 2) / length
+        tilt_xy = np.sqrt(axis[:, 0] ** 2 + axis[:, 1] ** 2) / self.peg_set.peg_length_m
         z_c = margin + self.peg_set.peg_radius_m * tilt_xy
         above_tip = tips[:, 2] > z_c
+        if above_tip.all():  # no peg reaches below the top face: no box is reachable
+            self._set_reach(None)
+            return
+        margin_near = base + 2.0 * np.maximum(self._box_n_hb @ gap_hb, 0.0)
         dz = np.where(np.abs(axis[:, 2]) > 1e-12, axis[:, 2], 1e-12)
         frac = np.clip((z_c - tips[:, 2]) / dz, 0.0, 1.0)
         roots = np.where((roots[:, 2] > z_c)[:, None], tips + frac[:, None] * axis, roots)
-        proj_r = roots @ self._box_n_hb.T  # (n, B)
-        proj_t = tips @ self._box_n_hb.T
+        b = self._cull_buf
+        pr, pt, hi, lo, ok, cond = b["pr"], b["pt"], b["hi"], b["lo"], b["ok"], b["cond"]
         r = self.peg_set.peg_radius_m
-        sup = np.maximum(proj_r, proj_t) + r
-        inf = np.minimum(proj_r, proj_t) - r
         # a box lies between its inner-face plane and a plane beyond its far side, and within
         # its tangential half-width: three separating axes
-        tan_r = roots @ self._box_t_hb.T
-        tan_t = tips @ self._box_t_hb.T
-        reach_k = (
-            (sup >= self._box_o - margin_near)
-            & (inf <= self._box_o_far + margin)
-            & (np.maximum(tan_r, tan_t) + r >= self._box_t_lo - margin)
-            & (np.minimum(tan_r, tan_t) - r <= self._box_t_hi + margin)
-        )
-        reach_k[above_tip] = False
-        reach = reach_k.any(axis=0)
+        np.matmul(roots, self._box_n_hb.T, out=pr)  # (n, B)
+        np.matmul(tips, self._box_n_hb.T, out=pt)
+        np.maximum(pr, pt, out=hi)
+        hi += r
+        np.greater_equal(hi, self._box_o - margin_near, out=ok)  # sup >= o − margin_near
+        np.minimum(pr, pt, out=lo)
+        lo -= r
+        np.less_equal(lo, self._box_o_far + margin, out=cond)  # inf <= o_far + margin
+        ok &= cond
+        np.matmul(roots, self._box_t_hb.T, out=pr)
+        np.matmul(tips, self._box_t_hb.T, out=pt)
+        np.maximum(pr, pt, out=hi)
+        hi += r
+        np.greater_equal(hi, self._box_t_lo - margin, out=cond)
+        ok &= cond
+        np.minimum(pr, pt, out=lo)
+        lo -= r
+        np.less_equal(lo, self._box_t_hi + margin, out=cond)
+        ok &= cond
+        ok[above_tip] = False
+        self._set_reach(ok.any(axis=0))
+
+    def _set_reach(self, reach: np.ndarray | None) -> None:
+        """Ring boxes' collision on where ``reach`` (None: none), writing the model only when
+        it changes."""
+        prev = self._reach
+        if reach is None:
+            if prev is not None and not prev.any():
+                return
+            reach = np.zeros(len(self._box_ids), dtype=bool)
+        elif prev is not None and np.array_equal(prev, reach):
+            return
+        self._reach = reach
         self.model.geom_conaffinity[self._box_ids] = np.where(reach, self._box_aff, 0)
 
     def _true_wrench_ft(self) -> np.ndarray:
-        """The tared wrench the environment exerts on the tool (sensor frame, about its origin)."""
+        """The tared wrench the environment exerts on the tool (sensor frame, about its origin).
+
+        In float arithmetic: −f_raw − Rᵀ·(m g) and −t_raw − Rᵀ·(r × m g), with Rᵀ·v summed in
+        numpy's order for a transposed 3x3 (row by row, left to right), so the numbers are
+        those of ``R.T @ v`` (checked in tests/test_sim_equivalence.py)."""
         d = self.data
-        sd = d.sensordata
         fa, ta = self._fadr, self._tadr
-        R_T = d.site_xmat[self._sid_ft].reshape(3, 3).T
-        fg_world = self._fg_world
-        r = d.subtree_com[self._bid_tool] - d.site_xpos[self._sid_ft]
-        tg_world = _cross(r, fg_world)
-        out = np.empty(6)
-        out[:3] = -sd[fa : fa + 3] - R_T @ fg_world
-        out[3:] = -sd[ta : ta + 3] - R_T @ tg_world
-        return out
+        f0, f1, f2 = d.sensordata[fa : fa + 3].tolist()
+        t0, t1, t2 = d.sensordata[ta : ta + 3].tolist()
+        r00, r01, r02, r10, r11, r12, r20, r21, r22 = d.site_xmat[self._sid_ft].tolist()
+        c0, c1, c2 = d.subtree_com[self._bid_tool].tolist()
+        s0, s1, s2 = d.site_xpos[self._sid_ft].tolist()
+        g0, g1, g2 = self._fg_world_f
+        x, y, z = c0 - s0, c1 - s1, c2 - s2
+        # tg = r × g
+        h0, h1, h2 = y * g2 - z * g1, z * g0 - x * g2, x * g1 - y * g0
+        return np.array(
+            [
+                -f0 - (r00 * g0 + r10 * g1 + r20 * g2),
+                -f1 - (r01 * g0 + r11 * g1 + r21 * g2),
+                -f2 - (r02 * g0 + r12 * g1 + r22 * g2),
+                -t0 - (r00 * h0 + r10 * h1 + r20 * h2),
+                -t1 - (r01 * h0 + r11 * h1 + r21 * h2),
+                -t2 - (r02 * h0 + r12 * h1 + r22 * h2),
+            ]
+        )
 
     def _to_pbar(self, w_ft: np.ndarray) -> np.ndarray:
         R = self._R_pbar_ft
@@ -509,17 +569,23 @@ class Sim:
     def _observe(self) -> Observation:
         d = self.data
         T_flange = self._body_T(self._bid_flange)
+        T_world_pbar = T_flange @ self.info.T_flange_pbar
+        # kept for the next step's culling (the same state until then); a copy, the
+        # observation's own arrays belong to the caller
+        self._obs_T_world_pbar = T_world_pbar.copy()
+        self._obs_id = self._state_id
         return Observation(
             t_s=float(d.time),
-            wrench_pbar=self._to_pbar(self.sensor._held),
+            wrench_pbar=self._to_pbar(self.sensor.held),
             T_world_flange=T_flange,
-            T_world_pbar=T_flange @ self.info.T_flange_pbar,
+            T_world_pbar=T_world_pbar,
             q=d.qpos[self._qsl].copy(),
             qd=d.qvel[self._dsl].copy(),
         )
 
     def _warning_count(self) -> int:
-        return int(self.data.warning.number[_WARNING_IDS].sum())
+        n = self._warn_number
+        return sum(int(n[i]) for i in self._warn_ids)
 
     def _peg_tips(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Tip centres (world), their offsets to the holes' top centres, and the depths —
@@ -561,9 +627,10 @@ class Sim:
 
     def _max_penetration(self) -> float:
         d = self.data
-        if d.ncon == 0:
+        n = d.ncon
+        if n == 0:
             return 0.0
-        return float(max(0.0, -np.min(d.contact.dist[: d.ncon])))
+        return max(0.0, -float(d.contact.dist[:n].min()))
 
     def _check(self, obs: Observation) -> None:
         cfg = self.setup.sim
@@ -586,7 +653,7 @@ class Sim:
                 OutcomeKind.SENSOR_FAULT, t, "non-finite F/T reading (dropout or fault)"
             )
             return
-        if self.sensor.saturated(self.sensor._held):
+        if self.sensor.saturated(self.sensor.held):
             self._outcome = Outcome(OutcomeKind.SENSOR_FAULT, t, "F/T reading saturated")
             return
         fn = math.sqrt(float(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]))
