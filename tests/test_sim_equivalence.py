@@ -12,6 +12,7 @@ SHA-256 digests when ``MULTIPIH_FULL_EQUIVALENCE=1`` (about a minute).
 from __future__ import annotations
 
 import json
+import math
 import os
 
 import numpy as np
@@ -69,3 +70,49 @@ def test_the_whole_demo_episode_is_bit_identical_to_the_reference(drive: str) ->
     assert str(new["outcome"]) == ref["_outcome"]
     wrong = [k for k in sorted(new) if digest(new[k]) != ref[k]]
     assert not wrong, f"arrays that differ from the reference: {wrong}"
+
+
+def _rotations(n: int, seed: int = 0) -> list[np.ndarray]:
+    """Random rotations, small, moderate and near π ones included."""
+    from multipih.geometry.transforms import so3_exp
+
+    rng = np.random.default_rng(seed)
+    out = []
+    for i in range(n):
+        axis = rng.standard_normal(3)
+        axis /= np.linalg.norm(axis)
+        angle = [1e-12, 1e-7, 1e-3, 0.3, 2.0, math.pi - 1e-7][i % 6] * rng.uniform(0.5, 1.0)
+        out.append(so3_exp(angle * axis))
+    return out
+
+
+def test_the_float_rotation_helpers_give_the_numpy_originals_numbers_bit_for_bit() -> None:
+    from multipih.geometry.transforms import quat_from_matrix, so3_log
+    from multipih.sim._floats import quat_from_matrix_f, so3_log_f
+
+    for R in _rotations(3000):
+        assert np.array_equal(quat_from_matrix_f(R), quat_from_matrix(R))
+        assert np.array_equal(so3_log_f(R), so3_log(R))
+
+
+def test_the_true_wrench_in_floats_is_numpys_transposed_product_bit_for_bit(
+    tiny_ur5e_sim,  # type: ignore[no-untyped-def]
+) -> None:
+    """Sim._true_wrench_ft sums Rᵀ·v in floats; it must be the numbers of ``R.T @ v``."""
+    from multipih.sim.simulator import _cross
+
+    sim = tiny_ur5e_sim
+    sim.reset(0)
+    d = sim.data
+    rng = np.random.default_rng(1)
+    for R in _rotations(300, seed=2):
+        d.site_xmat[sim._sid_ft] = R.ravel()
+        d.sensordata[:] = rng.standard_normal(d.sensordata.shape) * 10.0
+        d.subtree_com[sim._bid_tool] = d.site_xpos[sim._sid_ft] + rng.standard_normal(3) * 0.05
+        raw_f = d.sensordata[sim._fadr : sim._fadr + 3]
+        raw_t = d.sensordata[sim._tadr : sim._tadr + 3]
+        fg = sim._tool_mass * sim._gravity
+        r = d.subtree_com[sim._bid_tool] - d.site_xpos[sim._sid_ft]
+        want = np.concatenate([-raw_f - R.T @ fg, -raw_t - R.T @ _cross(r, fg)])
+        assert np.array_equal(sim._true_wrench_ft(), want)
+    sim.reset(0)

@@ -34,8 +34,8 @@ import numpy as np
 
 from multipih import __version__
 from multipih.exceptions import DataFormatError
-from multipih.geometry.transforms import quat_from_matrix, so3_log
 from multipih.sim import Observation, Outcome, Sim
+from multipih.sim._floats import quat_from_matrix_f, so3_log_f
 
 FORMAT = "multipih.episode"
 VERSION = 1
@@ -70,6 +70,17 @@ ARRAYS: dict[str, tuple[int | str, ...]] = {
     "contact_count": ("N",),
     "contact_pos": ("N", MAX_CONTACTS, 3),
     "contact_force": ("N", MAX_CONTACTS, 3),
+}
+
+
+#: stored types of the arrays that are not float64
+_DTYPES: dict[str, type] = {
+    "stage": np.int16,
+    "substate": np.int16,
+    "branch": np.int8,
+    "contact_count": np.int32,
+    "contact_pos": np.float32,
+    "contact_force": np.float32,
 }
 
 
@@ -201,7 +212,12 @@ class EpisodeRecorder:
         self.substate_names: list[str] = []
         self.stages: list[dict[str, Any]] = []
         self.events: list[dict[str, Any]] = []
-        self._rows: dict[str, list[Any]] = {k: [] for k in ARRAYS}
+        # preallocated rows, doubled when full; finish() keeps the first _n
+        self._dims = {"nq": len(sim.info.arm_joints), "n_pegs": sim.peg_set.n_pegs}
+        self._n = 0
+        self._cap = 0
+        self._buf: dict[str, np.ndarray] = {}
+        self._grow(4096)
         m = sim.model
         self._plate_pose = [
             *m.body_pos[sim._bid_plate].tolist(),
@@ -218,6 +234,16 @@ class EpisodeRecorder:
             names.append(name)
         return names.index(name)
 
+    def _grow(self, cap: int) -> None:
+        """Room for ``cap`` rows (the rows so far kept)."""
+        for k, shape in ARRAYS.items():
+            dims = tuple(self._dims[s] if isinstance(s, str) and s != "N" else s for s in shape)
+            arr = np.zeros((cap, *dims[1:]), dtype=_DTYPES.get(k, np.float64))
+            if k in self._buf:
+                arr[: self._n] = self._buf[k][: self._n]
+            self._buf[k] = arr
+        self._cap = cap
+
     def record(
         self,
         obs: Observation,
@@ -228,42 +254,43 @@ class EpisodeRecorder:
         s_p: float = float("nan"),
         branch: int = -1,
     ) -> None:
-        """Add one control step (the observation after it and the command that led to it)."""
-        r = self._rows
+        """Add one control step (the observation after it and the command that led to it).
+
+        The truth is the simulator's state now (:meth:`Sim.step_truth`, what the step already
+        computed; the same numbers as ``ground_truth()``)."""
+        i = self._n
+        if i == self._cap:
+            self._grow(2 * self._cap)
+        b = self._buf
         si = self._index(self.stage_names, stage)
         if not self.stages or self.stages[-1]["name"] != stage:
             if self.stages:
                 self.stages[-1]["t_end_s"] = obs.t_s
             self.stages.append({"name": stage, "t_start_s": obs.t_s, "t_end_s": obs.t_s})
         self.stages[-1]["t_end_s"] = obs.t_s
-        r["t_s"].append(obs.t_s)
-        r["wrench_pbar"].append(obs.wrench_pbar)
-        r["pos_world_pbar"].append(obs.T_world_pbar[:3, 3])
-        r["quat_world_pbar"].append(quat_from_matrix(obs.T_world_pbar[:3, :3]))
-        r["q"].append(obs.q)
-        r["command"].append(np.zeros(6) if command is None else np.asarray(command, dtype=float))
-        r["stage"].append(si)
-        r["substate"].append(self._index(self.substate_names, substate))
-        r["s_p"].append(s_p)
-        r["branch"].append(branch)
-        gt = self.sim.ground_truth()
-        r["gt_depth_m"].append(gt.peg_depth_m)
-        r["gt_pos_h_p"].append(gt.T_h_p[:3, 3])
-        r["gt_rotvec_h_p"].append(so3_log(gt.T_h_p[:3, :3]))
-        r["gt_wrench_pbar"].append(gt.wrench_true_pbar)
-        pos = np.zeros((MAX_CONTACTS, 3), dtype=np.float32)
-        frc = np.zeros((MAX_CONTACTS, 3), dtype=np.float32)
-        count = 0
+        b["t_s"][i] = obs.t_s
+        b["wrench_pbar"][i] = obs.wrench_pbar
+        T = obs.T_world_pbar
+        b["pos_world_pbar"][i] = T[:3, 3]
+        b["quat_world_pbar"][i] = quat_from_matrix_f(T[:3, :3])
+        b["q"][i] = obs.q
+        if command is not None:  # else the zeros the row was made with
+            b["command"][i] = command
+        b["stage"][i] = si
+        b["substate"][i] = self._index(self.substate_names, substate)
+        b["s_p"][i] = s_p
+        b["branch"][i] = branch
+        gt = self.sim.step_truth()
+        b["gt_depth_m"][i] = gt.peg_depth_m
+        b["gt_pos_h_p"][i] = gt.T_h_p[:3, 3]
+        b["gt_rotvec_h_p"][i] = so3_log_f(gt.T_h_p[:3, :3])
+        b["gt_wrench_pbar"][i] = gt.wrench_true_pbar
         if self.record_contacts:
-            p, f = self.sim.contact_arrays()
-            count = len(p)
-            if count:
-                order = np.argsort(-np.linalg.norm(f, axis=1))[:MAX_CONTACTS]
-                pos[: len(order)] = p[order]
-                frc[: len(order)] = f[order]
-        r["contact_count"].append(count)
-        r["contact_pos"].append(pos)
-        r["contact_force"].append(frc)
+            count, pos, frc = self.sim.largest_contacts(MAX_CONTACTS)
+            b["contact_count"][i] = count
+            b["contact_pos"][i] = pos
+            b["contact_force"][i] = frc
+        self._n = i + 1
 
     def event(self, t_s: float, kind: str, **values: Any) -> None:
         """A decision or estimate (e.g. ``kind="tilt_estimate", theta_rad=...``)."""
@@ -271,26 +298,8 @@ class EpisodeRecorder:
 
     def finish(self, outcome: Outcome, **extra_meta: Any) -> Episode:
         sim = self.sim
-        n = len(self._rows["t_s"])
-        arrays: dict[str, np.ndarray] = {}
-        dtypes = {
-            "stage": np.int16,
-            "substate": np.int16,
-            "branch": np.int8,
-            "contact_count": np.int32,
-        }
-        for k, shape in ARRAYS.items():
-            rows = self._rows[k]
-            if rows:
-                arr = np.asarray(rows)
-            else:
-                dims = {"N": 0, "nq": len(sim.info.arm_joints), "n_pegs": sim.peg_set.n_pegs}
-                arr = np.zeros(tuple(dims[s] if isinstance(s, str) else s for s in shape))
-            if k in dtypes:
-                arr = arr.astype(dtypes[k])
-            elif k.startswith("contact_"):
-                arr = arr.astype(np.float32)
-            arrays[k] = arr
+        n = self._n
+        arrays = {k: self._buf[k][:n].copy() for k in ARRAYS}
         meta: dict[str, Any] = {
             "format": FORMAT,
             "version": VERSION,

@@ -13,6 +13,7 @@ from multipih.sim.types import (
     PoseIncrement,
     PoseTarget,
     SimConfig,
+    StepTruth,
 )
 
 __all__ = [
@@ -30,4 +31,5 @@ __all__ = [
     "Sim",
     "SimConfig",
     "SimSetup",
+    "StepTruth",
 ]

@@ -34,6 +34,7 @@ from multipih.sim.types import (
     PoseIncrement,
     PoseTarget,
     SimConfig,
+    StepTruth,
 )
 
 _WARNING_IDS = np.array(
@@ -709,6 +710,33 @@ class Sim:
         f[has_t, 2] = d.efc_force[adr[has_t] + 2]
         force_world = np.einsum("ki,kij->kj", f, frame)
         return con.pos[:n].copy(), force_world
+
+    def largest_contacts(self, k: int) -> tuple[int, np.ndarray, np.ndarray]:
+        """The number of contacts and the ``k`` largest (by force magnitude, the order of
+        ``np.argsort`` on −|f|): positions and forces on geom2, world, float32 ``(k, 3)``
+        each (zero rows past the count). For recording; ground truth."""
+        pos = np.zeros((k, 3), dtype=np.float32)
+        frc = np.zeros((k, 3), dtype=np.float32)
+        n = self.data.ncon
+        if n:
+            p, f = self.contact_arrays()
+            order = np.argsort(-np.linalg.norm(f, axis=1))[:k]
+            pos[: len(order)] = p[order]
+            frc[: len(order)] = f[order]
+        return n, pos, frc
+
+    def step_truth(self) -> StepTruth:
+        """The truth an episode recorder takes every step (depths, T_h_p, true wrench): the
+        same numbers as :meth:`ground_truth`, from what the step already computed."""
+        _, _, depth = self._peg_tips()
+        w_ft = self._w_true_ft if self._cache_id == self._state_id else self._true_wrench_ft()
+        T_world_p = self._body_T(self._bid_plate) @ self.info.T_b_p
+        return StepTruth(
+            float(self.data.time),
+            depth.copy(),
+            self._T_h_world_true @ T_world_p,
+            self._to_pbar(w_ft),
+        )
 
     def ground_truth(self, with_contacts: bool = False) -> GroundTruth:
         """The simulator's truth now. For scoring and scripted demonstrators only."""

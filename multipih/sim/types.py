@@ -216,6 +216,24 @@ class GroundTruth:
 
 
 @dataclass(frozen=True)
+class StepTruth:
+    """The part of :class:`GroundTruth` an episode recorder needs every step, cheaply
+    (:meth:`Sim.step_truth`; the same numbers as ``ground_truth()``'s fields of the same names).
+
+    Attributes:
+        t_s: time [s].
+        peg_depth_m: per peg, insertion depth of the tip below the hole's top face [m].
+        T_h_p: the true peg frame in the true hole frame (4x4).
+        wrench_true_pbar: the noise-free reading.
+    """
+
+    t_s: float
+    peg_depth_m: np.ndarray
+    T_h_p: np.ndarray
+    wrench_true_pbar: np.ndarray
+
+
+@dataclass(frozen=True)
 class SimConfig:
     """Episode-level settings of the simulator.
 
