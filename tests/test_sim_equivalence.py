@@ -116,3 +116,18 @@ def test_the_true_wrench_in_floats_is_numpys_transposed_product_bit_for_bit(
         want = np.concatenate([-raw_f - R.T @ fg, -raw_t - R.T @ _cross(r, fg)])
         assert np.array_equal(sim._true_wrench_ft(), want)
     sim.reset(0)
+
+
+def test_the_increment_transform_is_so3_exp_and_the_offset_bit_for_bit() -> None:
+    from multipih.geometry.transforms import so3_exp
+    from multipih.sim._floats import increment_T
+
+    rng = np.random.default_rng(3)
+    for i in range(3000):
+        scale = [0.0, 1e-13, 1e-6, 1e-4, 0.02, 1.0][i % 6]
+        delta = np.concatenate([rng.standard_normal(3) * 1e-3, rng.standard_normal(3) * scale])
+        want = np.empty((4, 4))
+        want[:3, :3] = so3_exp(delta[3:])
+        want[:3, 3] = delta[:3]
+        want[3] = (0.0, 0.0, 0.0, 1.0)
+        assert np.array_equal(increment_T(delta), want)

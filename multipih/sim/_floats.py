@@ -47,3 +47,29 @@ def so3_log_f(R: np.ndarray) -> np.ndarray:
         return so3_log(R)  # near π: the original's symmetric-part branch
     k = th / (2.0 * math.sin(th))
     return np.array([k * (m21 - m12), k * (m02 - m20), k * (m10 - m01)])
+
+
+def increment_T(delta: np.ndarray) -> np.ndarray:
+    """The 4x4 of a pose increment (Δp, rotation vector), the rotation by
+    ``transforms.so3_exp``'s arithmetic (it is scalar already; here without its 3x3 array)."""
+    dx, dy, dz, x, y, z = delta.tolist()
+    th2 = x * x + y * y + z * z
+    if th2 < 1e-24:
+        return np.array(
+            [[1.0, -z, y, dx], [z, 1.0, -x, dy], [-y, x, 1.0, dz], [0.0, 0.0, 0.0, 1.0]]
+        )
+    th = math.sqrt(th2)
+    if th < 1e-4:  # series, as so3_exp
+        a = 1.0 - th2 / 6.0
+        b = 0.5 - th2 / 24.0
+    else:
+        a = math.sin(th) / th
+        b = (1.0 - math.cos(th)) / th2
+    return np.array(
+        [
+            [1.0 - b * (y * y + z * z), b * x * y - a * z, b * x * z + a * y, dx],
+            [b * x * y + a * z, 1.0 - b * (x * x + z * z), b * y * z - a * x, dy],
+            [b * x * z - a * y, b * y * z + a * x, 1.0 - b * (x * x + y * y), dz],
+            [0.0, 0.0, 0.0, 1.0],
+        ]
+    )

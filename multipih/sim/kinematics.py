@@ -149,6 +149,8 @@ class ArmKinematics:
 
         self._q_mid = 0.5 * (lower + upper)
         self._q_half = 0.5 * (upper - lower)
+        self._q_mid_f = tuple(self._q_mid.tolist())
+        self._q_half_f = tuple(self._q_half.tolist())
         self._fast = self._identity_order and self._model.nq == self._n
         self._A_buf = np.empty((6, 6))
         self._lam_eye = self._step_damping * np.eye(6)
@@ -651,7 +653,11 @@ class ArmKinematics:
             if info != 0:  # not positive definite: cannot happen with damping > 0
                 x = np.linalg.solve(A, err)
             q = q + J.T @ x
-        if (np.abs(q - self._q_mid) > self._q_half).any():
+        # |q − mid| > half per joint, in floats (the same arithmetic as the numpy expression)
+        if any(
+            abs(a - m) > h
+            for a, m, h in zip(q.tolist(), self._q_mid_f, self._q_half_f, strict=True)
+        ):
             bad = np.flatnonzero((q < self._q_lower) | (q > self._q_upper))
             raise KinematicsError(
                 "ik_step: q_next leaves the joint limits at "

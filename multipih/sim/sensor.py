@@ -82,6 +82,7 @@ class SensorModel:
         self._res_div = np.where(self._res_mask, self._res, 1.0)
         self._lo = -self._range
         self._sat = self._range - 1e-12
+        self._sat_f = tuple(self._sat.tolist())
         self._tmp = np.empty(6)
         self._alpha = (
             1.0
@@ -174,6 +175,10 @@ class SensorModel:
     def held(self) -> np.ndarray:
         """The last sample itself (no copy; read it, do not keep or change it)."""
         return self._held
+
+    def saturated_now(self) -> bool:
+        """``saturated(held)``, in float comparisons (NaN compares False, as in numpy)."""
+        return any(abs(x) >= s for x, s in zip(self._held.tolist(), self._sat_f, strict=True))
 
     def saturated(self, reading: np.ndarray) -> bool:
         return bool((np.abs(reading) >= self._sat).any())

@@ -21,6 +21,7 @@ from multipih.geometry.transforms import (
     so3_log,
 )
 from multipih.model import scene as sc
+from multipih.sim._floats import increment_T
 from multipih.sim.drives import Drive, UR5eDrive, WristDrive
 from multipih.sim.sensor import SensorConfig, SensorModel
 from multipih.sim.types import (
@@ -56,6 +57,7 @@ def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 
 
 _LAST_ROW = np.array([0.0, 0.0, 0.0, 1.0])
+_ROWS3 = np.arange(3)
 
 
 def _as_slice(idx: np.ndarray) -> slice | np.ndarray:
@@ -164,6 +166,9 @@ class Sim:
         self._warn_number = self.data.warning.number  # a view into MjData
         self._warn_ids = tuple(int(i) for i in _WARNING_IDS)
         self._qsl = _as_slice(self._qadr)
+        self._asl = _as_slice(self._aadr)
+        self._cull_on = self.setup.sim.cull_ring_contacts
+        self._T_flange_pbar = self.info.T_flange_pbar  # a property that multiplies: once
         self._dsl = _as_slice(self._dadr)
         self._peg_geoms = np.array(
             [
@@ -361,8 +366,8 @@ class Sim:
         self._T_cmd = T_new
         self._q_cmd = q
         m, d = self.model, self.data
-        d.ctrl[self._aadr] = q
-        if self.setup.sim.cull_ring_contacts:
+        d.ctrl[self._asl] = q
+        if self._cull_on:
             self._cull_countdown -= 1
             if self._cull_countdown <= 0:
                 self._cull()
@@ -417,19 +422,16 @@ class Sim:
                 or not math.isfinite(float(delta.sum()))
             ):
                 delta = PoseIncrement(command).delta_pbar  # validates, with the full message
-        dp = math.sqrt(delta[0] ** 2 + delta[1] ** 2 + delta[2] ** 2)
-        dr = math.sqrt(delta[3] ** 2 + delta[4] ** 2 + delta[5] ** 2)
+        x, y, z, a, b, c = delta.tolist()
+        dp = math.sqrt(x * x + y * y + z * z)
+        dr = math.sqrt(a * a + b * b + c * c)
         if dp > cfg.max_step_m or dr > cfg.max_step_rad:
             raise CommandError(
                 f"PoseIncrement: expected |Δp| <= {cfg.max_step_m} m and "
                 f"|Δr| <= {cfg.max_step_rad} "
                 f"rad per period, got {dp:.6f} m and {dr:.6f} rad"
             )
-        inc = np.empty((4, 4))
-        inc[:3, :3] = so3_exp(delta[3:])
-        inc[:3, 3] = delta[:3]
-        inc[3] = (0.0, 0.0, 0.0, 1.0)
-        return self._T_cmd @ inc
+        return self._T_cmd @ increment_T(delta)
 
     def _cull(self) -> None:
         """Switch off ring boxes that no peg can reach during the coming control period.
@@ -459,7 +461,7 @@ class Sim:
         if self._obs_T_world_pbar is not None and self._obs_id == self._state_id:
             T_world_pbar = self._obs_T_world_pbar
         else:
-            T_world_pbar = self._body_T(self._bid_flange) @ self.info.T_flange_pbar
+            T_world_pbar = self._body_T(self._bid_flange) @ self._T_flange_pbar
         gap_T = inv_T(T_world_pbar) @ self._T_cmd
         gap_hb = R_hb_T @ (T_world_pbar[:3, :3] @ gap_T[:3, 3])
         w = so3_log(gap_T[:3, :3])
@@ -570,7 +572,7 @@ class Sim:
     def _observe(self) -> Observation:
         d = self.data
         T_flange = self._body_T(self._bid_flange)
-        T_world_pbar = T_flange @ self.info.T_flange_pbar
+        T_world_pbar = T_flange @ self._T_flange_pbar
         # kept for the next step's culling (the same state until then); a copy, the
         # observation's own arrays belong to the caller
         self._obs_T_world_pbar = T_world_pbar.copy()
@@ -648,16 +650,16 @@ class Sim:
                 f"penetration {pen * 1e6:.1f} µm > {cfg.penetration_limit_m * 1e6:.1f} µm",
             )
             return
-        w = obs.wrench_pbar
-        if not math.isfinite(float(w.sum())):
+        w0, w1, w2, w3, w4, w5 = obs.wrench_pbar.tolist()
+        if not math.isfinite(w0 + w1 + w2 + w3 + w4 + w5):
             self._outcome = Outcome(
                 OutcomeKind.SENSOR_FAULT, t, "non-finite F/T reading (dropout or fault)"
             )
             return
-        if self.sensor.saturated(self.sensor.held):
+        if self.sensor.saturated_now():
             self._outcome = Outcome(OutcomeKind.SENSOR_FAULT, t, "F/T reading saturated")
             return
-        fn = math.sqrt(float(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]))
+        fn = math.sqrt(w0 * w0 + w1 * w1 + w2 * w2)
         if fn > cfg.force_limit_n:
             self._outcome = Outcome(
                 OutcomeKind.FORCE_LIMIT, t, f"|f| = {fn:.1f} N > {cfg.force_limit_n:.1f} N"
@@ -693,23 +695,30 @@ class Sim:
         the next two its friction along the contact frame's tangents); ground truth for
         recording and scoring only.
         """
+        pos, force = self._contact_arrays()
+        return pos.copy(), force
+
+    def _contact_arrays(self) -> tuple[np.ndarray, np.ndarray]:
+        """``contact_arrays`` with the positions as a view into MjData."""
         d = self.data
         n = d.ncon
         if n == 0:
             return np.zeros((0, 3)), np.zeros((0, 3))
         con = d.contact
         adr = con.efc_address[:n]
-        valid = adr >= 0
         frame = con.frame[:n].reshape(n, 3, 3)
-        f = np.zeros((n, 3))
         dim = con.dim[:n]
-        a = adr[valid]
-        f[valid, 0] = d.efc_force[a]
-        has_t = valid & (dim >= 3)
-        f[has_t, 1] = d.efc_force[adr[has_t] + 1]
-        f[has_t, 2] = d.efc_force[adr[has_t] + 2]
+        if adr.min() >= 0 and dim.min() >= 3:  # every contact active, with friction
+            f = d.efc_force[adr[:, None] + _ROWS3]
+        else:
+            valid = adr >= 0
+            f = np.zeros((n, 3))
+            f[valid, 0] = d.efc_force[adr[valid]]
+            has_t = valid & (dim >= 3)
+            f[has_t, 1] = d.efc_force[adr[has_t] + 1]
+            f[has_t, 2] = d.efc_force[adr[has_t] + 2]
         force_world = np.einsum("ki,kij->kj", f, frame)
-        return con.pos[:n].copy(), force_world
+        return con.pos[:n], force_world
 
     def largest_contacts(self, k: int) -> tuple[int, np.ndarray, np.ndarray]:
         """The number of contacts and the ``k`` largest (by force magnitude, the order of
@@ -719,7 +728,7 @@ class Sim:
         frc = np.zeros((k, 3), dtype=np.float32)
         n = self.data.ncon
         if n:
-            p, f = self.contact_arrays()
+            p, f = self._contact_arrays()
             order = np.argsort(-np.linalg.norm(f, axis=1))[:k]
             pos[: len(order)] = p[order]
             frc[: len(order)] = f[order]
