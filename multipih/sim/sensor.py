@@ -83,7 +83,10 @@ class SensorModel:
         self._lo = -self._range
         self._sat = self._range - 1e-12
         self._sat_f = tuple(self._sat.tolist())
-        self._tmp = np.empty(6)
+        self._lo_f = tuple(self._lo.tolist())
+        self._range_f = tuple(self._range.tolist())
+        self._walk_f = tuple(self._walk.tolist())
+        self._noise_f = tuple(self._noise.tolist())
         self._alpha = (
             1.0
             if config.lowpass_hz is None
@@ -98,12 +101,15 @@ class SensorModel:
         self._rng = rng
         self._k = self._BLOCK
         self._normals = np.zeros((0, 12))
-        self._bias = np.zeros(6)
-        self._filt = np.zeros(6) if initial is None else np.array(initial, dtype=float)
+        # bias and filter state as float lists: six elementwise updates per step cost less
+        # in float arithmetic than as numpy calls, with the same numbers
+        self._bias = [0.0] * 6
+        self._filt = [0.0] * 6 if initial is None else np.array(initial, dtype=float).tolist()
         self._offset = np.zeros(6)  # tared in free space before the episode: no offset
+        self._offset_f = self._offset.tolist()
         self._hist = np.zeros((max(1, round(self.TARE_WINDOW_S / self.dt_s)), 6))
         self._n_hist = 0
-        self._held = self._quantise(self._filt - self._offset)
+        self._held = self._quantise(np.array(self._filt) - self._offset)
         self._since_sample = math.inf
 
     TARE_WINDOW_S = 0.25
@@ -116,7 +122,8 @@ class SensorModel:
         the whole window before asking.
         """
         n = min(self._n_hist, len(self._hist))
-        self._offset = self._hist[:n].mean(axis=0) if n else self._filt.copy()
+        self._offset = self._hist[:n].mean(axis=0) if n else np.array(self._filt)
+        self._offset_f = self._offset.tolist()
 
     def _quantise(self, w: np.ndarray) -> np.ndarray:
         """To the resolution, rounding half to even (``np.rint`` is ``np.round`` here)."""
@@ -140,20 +147,24 @@ class SensorModel:
 
     def update(self, wrench_true: np.ndarray) -> None:
         """Advance one physics step with the true wrench (sensor frame)."""
-        # the same elementwise operations, in the same order, as
-        #   bias += walk·z₁;  noisy = (w + bias) + noise·z₂;  filt += α·(noisy − filt)
-        # into preallocated rows (the noisy sample goes straight into the tare history)
-        z = self._draw()
-        t = self._tmp
-        np.multiply(self._walk, z[:6], out=t)
-        self._bias += t
-        noisy = self._hist[self._n_hist % len(self._hist)]
-        np.add(wrench_true, self._bias, out=noisy)
-        np.multiply(self._noise, z[6:], out=t)
-        noisy += t
-        np.subtract(noisy, self._filt, out=t)
-        t *= self._alpha
-        self._filt += t
+        # per axis, in float arithmetic (elementwise IEEE operations: the numbers of the
+        # vector form  bias += walk·z₁;  noisy = (w + bias) + noise·z₂;  filt += α·(noisy − filt))
+        z = self._draw().tolist()
+        bias, filt, walk, noise, alpha = (
+            self._bias,
+            self._filt,
+            self._walk_f,
+            self._noise_f,
+            self._alpha,
+        )
+        noisy = [0.0] * 6
+        for i, w in enumerate(wrench_true.tolist()):
+            b = bias[i] + walk[i] * z[i]
+            bias[i] = b
+            x = (w + b) + noise[i] * z[6 + i]
+            noisy[i] = x
+            filt[i] = filt[i] + alpha * (x - filt[i])
+        self._hist[self._n_hist % len(self._hist)] = noisy
         self._n_hist += 1
         self._since_sample += self.dt_s
         if self._since_sample >= self._sample_period - 1e-12:
@@ -161,10 +172,14 @@ class SensorModel:
             if self.config.dropout_prob > 0 and self._rng.random() < self.config.dropout_prob:
                 self._held = np.full(6, np.nan)
             else:
-                w = self._filt - self._offset  # np.clip(w, −range, range), as max then min
-                np.maximum(w, self._lo, out=w)
-                np.minimum(w, self._range, out=w)
-                self._held = self._quantise(w)
+                # np.clip(filt − offset, −range, range): max, then min (NaN stays NaN)
+                v = [
+                    min(max(f - o, lo), hi)
+                    for f, o, lo, hi in zip(
+                        filt, self._offset_f, self._lo_f, self._range_f, strict=True
+                    )
+                ]
+                self._held = self._quantise(np.array(v))
 
     @property
     def reading(self) -> np.ndarray:
