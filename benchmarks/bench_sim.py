@@ -227,7 +227,7 @@ def print_part(part: str, res: dict, base: dict | None = None) -> None:
         print(f"\n## Sim.step / bare mj_step (same model, data, mask; medians)\n{head}")
         for key, r in res.items():
             b = base[key] if base else None
-            print(f"{key:14} ncon {r['ncon']:3d}")
+            print(f"{key:14} ncon {int(r['ncon']):3d}")
             for k in ("sim_step_us", "mj_step_us", "ratio", "ratio_pairs"):
                 print(f"    {k:12} {cell(r[k], None if b is None else b[k])}")
     elif part == "demo":
@@ -269,7 +269,8 @@ def _median_tree(results: list[dict]) -> dict:
 
 
 def compare(args: argparse.Namespace) -> None:
-    trees = {"before": Path(args.compare).resolve(), "after": HERE.parents[1]}
+    after = Path(args.after).resolve() if args.after else HERE.parents[1]
+    trees = {"before": Path(args.compare).resolve(), "after": after}
     got: dict[str, dict[str, list[dict]]] = {p: {"before": [], "after": []} for p in args.parts}
     for r in range(args.rounds):
         for part in args.parts:
@@ -281,6 +282,9 @@ def compare(args: argparse.Namespace) -> None:
                 res = subprocess.run(cmd, env=env, capture_output=True, text=True, check=True)
                 got[part][label].append(json.loads(res.stdout.strip().splitlines()[-1])[part])
                 print(f"round {r + 1}/{args.rounds} {part} {label} done", file=sys.stderr)
+    if args.save:
+        Path(args.save).write_text(json.dumps({"trees": {k: str(v) for k, v in trees.items()},
+                                               "results": got}))
     print(f"before: {trees['before']}\nafter:  {trees['after']}\nmedians of {args.rounds} rounds")
     for part in args.parts:
         print_part(part, _median_tree(got[part]["after"]), _median_tree(got[part]["before"]))
@@ -297,6 +301,8 @@ def main() -> None:
     ap.add_argument("--block-steps", type=int, default=100, help="steps per block")
     ap.add_argument("--compare", default=None, help="a worktree to compare with (before)")
     ap.add_argument("--rounds", type=int, default=3, help="with --compare: rounds")
+    ap.add_argument("--after", default=None, help="with --compare: the tree to compare (this)")
+    ap.add_argument("--save", default=None, help="with --compare: write the raw results here")
     ap.add_argument("--json", action="store_true", help="print the results as one JSON line")
     args = ap.parse_args()
     if args.compare:
