@@ -43,6 +43,9 @@ from typing import Any
 import numpy as np
 
 HERE = Path(__file__).resolve()
+#: CPU time of this process: on a loaded machine, wall time also counts the time the process
+#: waited for a core; CPU time is what the code costs (both sides alike either way)
+clock = time.process_time
 STATES = ("free", "walls", "seated")
 
 
@@ -97,19 +100,19 @@ def part_ratio(set_name: str, drives: list[str], blocks: int, block_steps: int) 
             for _ in range(blocks):
                 mask = m.geom_conaffinity.copy()
                 mujoco.mj_copyData(d, m, snapshot)
-                t0 = time.perf_counter()
+                t0 = clock()
                 for _ in range(block_steps):
                     sim.step(zero)
-                ours.append((time.perf_counter() - t0) / block_steps)
+                ours.append((clock() - t0) / block_steps)
                 # bare: the same model, data snapshot, ctrl and collision mask (the mask the
                 # simulator's culling had at the start of its block)
                 after = m.geom_conaffinity.copy()
                 m.geom_conaffinity[:] = mask
                 mujoco.mj_copyData(d, m, snapshot)
-                t0 = time.perf_counter()
+                t0 = clock()
                 for _ in range(block_steps):
                     mujoco.mj_step(m, d)
-                bare.append((time.perf_counter() - t0) / block_steps)
+                bare.append((clock() - t0) / block_steps)
                 m.geom_conaffinity[:] = after
             out[f"{drive}/{state}"] = {
                 "ncon": int(snapshot.ncon),
@@ -133,11 +136,17 @@ def _demo(timers: bool) -> dict:
     scn = draw_scenario(ps, np.random.default_rng(0))
     strategy = make_strategy(sim, seed=0, belief=scn.belief)
     if not timers:
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), clock()
         row, _ = run_episode(sim, strategy, seed=0, deviation=scn.truth)
-        wall = time.perf_counter() - t0
-        return {"sim_s": row["total_time_s"], "wall_s": wall, "rtf": row["total_time_s"] / wall,
-                "outcome": row["outcome"]}
+        wall, cpu = time.perf_counter() - t0, clock() - c0
+        return {
+            "sim_s": row["total_time_s"],
+            "wall_s": wall,
+            "cpu_s": cpu,
+            "rtf_wall": row["total_time_s"] / wall,
+            "rtf_cpu": row["total_time_s"] / cpu,
+            "outcome": row["outcome"],
+        }
     return _breakdown(sim, strategy, scn, run_episode)
 
 
@@ -151,11 +160,11 @@ def _breakdown(sim: Any, strategy: Any, scn: Any, run_episode: Callable) -> dict
 
     def timed(name: str, fn: Callable) -> Callable:
         def wrapper(*a: Any, **k: Any) -> Any:
-            t0 = time.perf_counter()
+            t0 = clock()
             try:
                 return fn(*a, **k)
             finally:
-                totals[name] += time.perf_counter() - t0
+                totals[name] += clock() - t0
                 calls[name] += 1
 
         return wrapper
@@ -172,13 +181,17 @@ def _breakdown(sim: Any, strategy: Any, scn: Any, run_episode: Callable) -> dict
     orig_record = episode_mod.EpisodeRecorder.record
     episode_mod.EpisodeRecorder.record = timed("recorder (record)", orig_record)
     stage_times: dict[str, list[float]] = defaultdict(list)
+    estimating: list[float] = []
     orig_strategy_step = strategy.step
 
     def strategy_step(obs: Any) -> Any:
         stage = strategy.stage.value
-        t0 = time.perf_counter()
+        t0 = clock()
         cmd = orig_strategy_step(obs)
-        dt = time.perf_counter() - t0
+        dt = clock() - t0
+        if strategy.estimate is not None and "estimating step" not in totals:
+            totals["estimating step"] = 0.0  # marker: the first step with an estimate
+            estimating.append(dt)
         stage_times[stage].append(dt)
         totals["strategy (step)"] += dt
         calls["strategy (step)"] += 1
@@ -186,15 +199,16 @@ def _breakdown(sim: Any, strategy: Any, scn: Any, run_episode: Callable) -> dict
 
     strategy.step = strategy_step
     try:
-        t0 = time.perf_counter()
-        row, _ = run_episode(sim, strategy, seed=0, deviation=scn.truth)
-        wall = time.perf_counter() - t0
+        t0 = clock()
+        _, _ = run_episode(sim, strategy, seed=0, deviation=scn.truth)
+        wall = clock() - t0
     finally:
         mujoco.mj_step = orig_mj_step
         episode_mod.EpisodeRecorder.record = orig_record
     n = calls["Sim.step"]
+    totals.pop("estimating step", None)
     parts = {k: 1e6 * v / n for k, v in totals.items()}
-    parts["episode loop (wall / step)"] = 1e6 * wall / n
+    parts["episode loop (CPU / step)"] = 1e6 * wall / n
     control = {
         st: {
             "steps": len(ts),
@@ -204,8 +218,13 @@ def _breakdown(sim: Any, strategy: Any, scn: Any, run_episode: Callable) -> dict
         }
         for st, ts in stage_times.items()
     }
-    return {"steps": n, "us_per_step": parts, "cull_us_per_call": 1e6 * totals[
-        "culling (_cull)"] / max(1, calls["culling (_cull)"]), "control_step": control}
+    return {
+        "steps": n,
+        "us_per_step": parts,
+        "cull_us_per_call": 1e6 * totals["culling (_cull)"] / max(1, calls["culling (_cull)"]),
+        "control_step": control,
+        "estimating_step_ms": 1e3 * estimating[0] if estimating else float("nan"),
+    }
 
 
 def run_part(part: str, args: argparse.Namespace) -> dict:
@@ -224,7 +243,7 @@ def print_part(part: str, res: dict, base: dict | None = None) -> None:
 
     head = "" if base is None else f"{'before':>10} {'after':>10} {'speed-up':>8}"
     if part == "ratio":
-        print(f"\n## Sim.step / bare mj_step (same model, data, mask; medians)\n{head}")
+        print(f"\n## Sim.step / bare mj_step (same model, data, mask; CPU time, medians)\n{head}")
         for key, r in res.items():
             b = base[key] if base else None
             print(f"{key:14} ncon {int(r['ncon']):3d}")
@@ -232,25 +251,33 @@ def print_part(part: str, res: dict, base: dict | None = None) -> None:
                 print(f"    {k:12} {cell(r[k], None if b is None else b[k])}")
     elif part == "demo":
         print(f"\n## multipih demo (Q1 seed 0, UR5e): real-time factor\n{head}")
-        for k in ("rtf", "wall_s", "sim_s"):
+        for k in ("rtf_wall", "rtf_cpu", "wall_s", "cpu_s", "sim_s"):
             print(f"    {k:8} {cell(res[k], None if base is None else base[k])}")
     else:
-        print(f"\n## where a control step goes (µs per step, inclusive, demo episode)\n{head}")
+        print(f"\n## where a control step goes (CPU µs per step, inclusive, demo)\n{head}")
         for k, v in sorted(res["us_per_step"].items(), key=lambda kv: -kv[1]):
             b = base["us_per_step"].get(k) if base else None
             print(f"    {k:28} {cell(v, b) if base is None or b is not None else cell(v, None)}")
         b = base["cull_us_per_call"] if base else None
         print(f"    {'culling per call':28} {cell(res['cull_us_per_call'], b)}")
-        print("  strategy.step per stage [ms]: max, p99.9, median" + (" (before | after)"
-                                                                     if base else ""))
+        b = base["estimating_step_ms"] if base else None
+        print(f"    {'the estimating step [ms]':28} {cell(res['estimating_step_ms'], b)}")
+        print(
+            "  strategy.step per stage [ms]: max, p99.9, median"
+            + (" (before | after)" if base else "")
+        )
         for st, c in res["control_step"].items():
-            line = f"    {st:10} n={c['steps']:6d}  {c['max_ms']:6.2f} {c['p999_ms']:6.2f} " \
-                   f"{c['median_ms']:6.3f}"
+            line = (
+                f"    {st:10} n={int(c['steps']):6d}  {c['max_ms']:6.2f} {c['p999_ms']:6.2f} "
+                f"{c['median_ms']:6.3f}"
+            )
             if base and st in base["control_step"]:
                 bc = base["control_step"][st]
-                line = f"    {st:10} n={c['steps']:6d}  {bc['max_ms']:6.2f} {bc['p999_ms']:6.2f} " \
-                       f"{bc['median_ms']:6.3f} | {c['max_ms']:6.2f} {c['p999_ms']:6.2f} " \
-                       f"{c['median_ms']:6.3f}"
+                line = (
+                    f"    {st:10} n={int(c['steps']):6d}  {bc['max_ms']:6.2f} {bc['p999_ms']:6.2f} "
+                    f"{bc['median_ms']:6.3f} | {c['max_ms']:6.2f} {c['p999_ms']:6.2f} "
+                    f"{c['median_ms']:6.3f}"
+                )
             print(line)
 
 
@@ -274,17 +301,30 @@ def compare(args: argparse.Namespace) -> None:
     got: dict[str, dict[str, list[dict]]] = {p: {"before": [], "after": []} for p in args.parts}
     for r in range(args.rounds):
         for part in args.parts:
-            for label in (("before", "after") if r % 2 == 0 else ("after", "before")):
+            for label in ("before", "after") if r % 2 == 0 else ("after", "before"):
                 env = dict(os.environ, PYTHONPATH=str(trees[label]))
-                cmd = [sys.executable, str(HERE), "--parts", part, "--json", "--set", args.set,
-                       "--blocks", str(args.blocks), "--block-steps", str(args.block_steps),
-                       "--drives", *args.drives]
+                cmd = [
+                    sys.executable,
+                    str(HERE),
+                    "--parts",
+                    part,
+                    "--json",
+                    "--set",
+                    args.set,
+                    "--blocks",
+                    str(args.blocks),
+                    "--block-steps",
+                    str(args.block_steps),
+                    "--drives",
+                    *args.drives,
+                ]
                 res = subprocess.run(cmd, env=env, capture_output=True, text=True, check=True)
                 got[part][label].append(json.loads(res.stdout.strip().splitlines()[-1])[part])
                 print(f"round {r + 1}/{args.rounds} {part} {label} done", file=sys.stderr)
     if args.save:
-        Path(args.save).write_text(json.dumps({"trees": {k: str(v) for k, v in trees.items()},
-                                               "results": got}))
+        Path(args.save).write_text(
+            json.dumps({"trees": {k: str(v) for k, v in trees.items()}, "results": got})
+        )
     print(f"before: {trees['before']}\nafter:  {trees['after']}\nmedians of {args.rounds} rounds")
     for part in args.parts:
         print_part(part, _median_tree(got[part]["after"]), _median_tree(got[part]["before"]))

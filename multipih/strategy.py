@@ -39,8 +39,10 @@ from multipih.control.search import SearchConfig, Stage1Prior
 from multipih.estimation import (
     PegHoleGeometry,
     TiltEstimate,
+    TiltGrid,
     estimate_tilt,
     root_offset_m,
+    tilt_grid,
     wrench_pbar_from_p,
 )
 from multipih.exceptions import ConfigError, EstimationError
@@ -280,12 +282,16 @@ class ThreeStageStrategy(Controller):
         self._inner_extent_m = float(-ep.layout_p_m(peg_set)[:, 0].min()) + peg_set.peg_radius_m
         self._regressor = regressor
         self._S = S
+        self._grid: TiltGrid | None = None
         self.reset()
 
     # -- state -----------------------------------------------------------------------------
 
     def reset(self, obs: Observation | None = None) -> None:
         c = self.config
+        # the tilt estimator's grids (a few ms, once): here, not in the control step that
+        # estimates
+        self._tilt_grid()
         self.stage = Stage.STAGE1
         self.substate = "approach"
         self.events: list[dict[str, Any]] = []
@@ -618,6 +624,7 @@ class ThreeStageStrategy(Controller):
                 sense=1 if c.probe_rock_rate_rad_s >= 0 else -1,
                 wedge=c.wedge,
                 fit_moment_bias=c.fit_moment_bias,
+                grid=self._tilt_grid(),
             )
         except EstimationError as exc:
             return self._retry_or_abort(obs, f"stage 2: estimation refused its window: {exc}")
@@ -641,6 +648,24 @@ class ThreeStageStrategy(Controller):
         self._plan_compensation(obs, theta_grasp)
         self.substate = "compensate"
         return self._next_move(obs)
+
+    def _tilt_grid(self) -> TiltGrid | None:
+        """The estimator's grids for this configuration, computed once (before the first
+        estimate, off the control loop: see :meth:`reset`); None if the settings are refused
+        (the estimate then says why)."""
+        if self._grid is None:
+            c = self.config
+            try:
+                self._grid = tilt_grid(
+                    c.mu,
+                    self.geometry,
+                    theta_bounds_rad=tuple(math.radians(v) for v in c.theta_bounds_deg),
+                    sense=1 if c.probe_rock_rate_rad_s >= 0 else -1,
+                    wedge=c.wedge,
+                )
+            except EstimationError:
+                return None
+        return self._grid
 
     def _plan_compensation(self, obs: Observation, theta_grasp: float) -> None:
         """Lift, turn the plate upright about O_p̄ and centre it, return above the holes."""
@@ -681,11 +706,15 @@ class ThreeStageStrategy(Controller):
             math.radians(c.return_tilt_margin_deg)
         )
         T3[:3, 3] = T3[:3, 3] + T_h[:3, 2] * (l + gap - p_h[2])
-        moves = [CartesianMove(a, b, c.motion) for a, b in ((T0, T1), (T1, T2), (T2, T3))]
+        # the first move now, the others when the chain reaches them (a move depends on its
+        # two poses only, so its targets are the same; it keeps the estimating control step
+        # short)
+        first = CartesianMove(T0, T1, c.motion)
         self._event(obs.t_s, "compensation", lift_m=lift, turn_rad=entry - plate, shift_m=-offset)
 
         def chain() -> Iterator[PoseTarget]:
-            for mv in moves:
-                yield from mv.targets(c.dt_s)
+            yield from first.targets(c.dt_s)
+            for a, b in ((T1, T2), (T2, T3)):
+                yield from CartesianMove(a, b, c.motion).targets(c.dt_s)
 
         self._moves = chain()

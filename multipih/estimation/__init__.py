@@ -23,7 +23,7 @@ from multipih.estimation.statics import (
     wrench_p_from_pbar,
     wrench_pbar_from_p,
 )
-from multipih.estimation.tilt import TiltEstimate, estimate_tilt
+from multipih.estimation.tilt import TiltEstimate, TiltGrid, estimate_tilt, tilt_grid
 
 __all__ = [
     "CalibrationSamples",
@@ -32,6 +32,7 @@ __all__ = [
     "FrictionEstimate",
     "PegHoleGeometry",
     "TiltEstimate",
+    "TiltGrid",
     "contact_geometry",
     "estimate_friction",
     "estimate_tilt",
@@ -42,6 +43,7 @@ __all__ = [
     "predict_moment_y_pbar",
     "root_offset_m",
     "solve_contact_forces_pbar",
+    "tilt_grid",
     "tip_offset_m",
     "wrench_p_from_pbar",
     "wrench_pbar_from_p",

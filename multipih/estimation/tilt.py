@@ -19,7 +19,7 @@ from multipih.estimation._common import (
 from multipih.estimation.statics import PegHoleGeometry, _kernel, root_offset_m
 from multipih.exceptions import EstimationError
 
-__all__ = ["TiltEstimate", "estimate_tilt"]
+__all__ = ["TiltEstimate", "TiltGrid", "estimate_tilt", "tilt_grid"]
 
 MIN_TILT_SAMPLES = 5
 _N_COARSE = 97
@@ -58,6 +58,91 @@ class TiltEstimate:
     n_samples: int
 
 
+@dataclass(frozen=True, eq=False)
+class TiltGrid:
+    """The estimator's nested θ grids and the model's coefficients on them, precomputed.
+
+    :func:`estimate_tilt` scores its window on a coarse grid over the bounds, then on two nested
+    fine grids around the best point; the grids and the model's A(θ), B(θ) on them depend on
+    μ, the geometry, the bounds, the sense and the wedge option only, not on the window. Built
+    once (:func:`tilt_grid`) and passed as ``grid=``, they spare an estimate in a control loop
+    evaluating the model on ~130 θ; the numbers are the same (the model is evaluated
+    elementwise in θ: a batch gives each θ what a call on it alone gives).
+
+    Attributes:
+        mu, geometry, bounds_rad, sense, wedge: what the grid was computed for.
+        coarse_rad, coarse_a, coarse_b: (N_c,) grid and A, B on it.
+        fine1_rad, fine1_a, fine1_b: (N_c, N_f): the first fine grid around each coarse point.
+        fine2_rad, fine2_a, fine2_b: (N_c, N_f, N_f): the second around each first-fine point.
+    """
+
+    mu: float
+    geometry: PegHoleGeometry
+    bounds_rad: tuple[float, float]
+    sense: float
+    wedge: bool
+    coarse_rad: FloatArray
+    coarse_a: FloatArray
+    coarse_b: FloatArray
+    fine1_rad: FloatArray
+    fine1_a: FloatArray
+    fine1_b: FloatArray
+    fine2_rad: FloatArray
+    fine2_a: FloatArray
+    fine2_b: FloatArray
+
+
+def _refine(t_grid: FloatArray, k: int) -> FloatArray:
+    """The next fine grid around point k of a grid."""
+    a_lo = t_grid[max(k - 1, 0)]
+    a_hi = t_grid[min(k + 1, t_grid.size - 1)]
+    return np.linspace(a_lo, a_hi, _N_FINE)
+
+
+def tilt_grid(
+    mu: float,
+    geometry: PegHoleGeometry,
+    *,
+    theta_bounds_rad: tuple[float, float] | None = None,
+    sense: int = 1,
+    wedge: bool = True,
+) -> TiltGrid:
+    """The grids of :func:`estimate_tilt` for these settings, with the model on them (a few ms
+    once; pass the result as ``estimate_tilt(..., grid=...)``).
+
+    Raises:
+        EstimationError: bad μ, bounds or sense (as :func:`estimate_tilt`).
+    """
+    if not (math.isfinite(mu) and mu >= 0.0):
+        raise EstimationError(f"mu: expected a friction coefficient >= 0, got {mu!r}")
+    if sense not in (1, -1):
+        raise EstimationError(f"sense: expected +1 or -1, got {sense!r}")
+    lo, hi = _bounds(theta_bounds_rad, geometry)
+    coarse = np.linspace(lo, hi, _N_COARSE)
+    fine1 = np.stack([_refine(coarse, k) for k in range(_N_COARSE)])
+    fine2 = np.stack([[_refine(row, j) for j in range(_N_FINE)] for row in fine1])
+    # one evaluation of the model on every θ (elementwise: the numbers of separate calls)
+    every = np.concatenate([coarse, fine1.ravel(), fine2.ravel()])
+    a, b, *_ = _kernel(every, float(mu), geometry, float(sense), bool(wedge))
+    n0, n1 = coarse.size, fine1.size
+    return TiltGrid(
+        mu=float(mu),
+        geometry=geometry,
+        bounds_rad=(lo, hi),
+        sense=float(sense),
+        wedge=bool(wedge),
+        coarse_rad=coarse,
+        coarse_a=a[:n0],
+        coarse_b=b[:n0],
+        fine1_rad=fine1,
+        fine1_a=a[n0 : n0 + n1].reshape(fine1.shape),
+        fine1_b=b[n0 : n0 + n1].reshape(fine1.shape),
+        fine2_rad=fine2,
+        fine2_a=a[n0 + n1 :].reshape(fine2.shape),
+        fine2_b=b[n0 + n1 :].reshape(fine2.shape),
+    )
+
+
 def estimate_tilt(
     wrench_window_pbar: Any,
     mu: float,
@@ -72,6 +157,7 @@ def estimate_tilt(
     f_scale_nm: float = 0.005,
     moment_bias_std_nm: float = 0.0,
     diameter_tolerance_m: float = 0.0,
+    grid: TiltGrid | None = None,
 ) -> TiltEstimate:
     """θ̂ = argmin_θ Σ loss(m̂_y(μ, f_x, f_z, θ) − m_y,i) over a window (Eq. 8).
 
@@ -98,9 +184,12 @@ def estimate_tilt(
         diameter_tolerance_m: ± machining tolerance of d and D [m] (uniform, independent);
             the θ̂ error it can cause, from the model's sensitivity to r and R, is added in
             quadrature to ``theta_std_rad``. The estimate itself uses the nominal geometry.
+        grid: the grids and the model on them for these μ, geometry, bounds, sense and wedge
+            (:func:`tilt_grid`), to skip evaluating the model on them; the same result.
 
     Raises:
-        EstimationError: wrong shape, too few samples, NaN/inf, not in contact, bad bounds.
+        EstimationError: wrong shape, too few samples, NaN/inf, not in contact, bad bounds, a
+            ``grid`` computed for other settings.
     """
     check_loss(loss)
     if not (math.isfinite(moment_bias_std_nm) and moment_bias_std_nm >= 0.0):
@@ -131,8 +220,23 @@ def estimate_tilt(
         raise EstimationError(f"sense: expected +1 or -1, got {sense!r}")
     sg, mu_f = float(sense), float(mu)
 
-    def residual_matrix(theta: FloatArray) -> tuple[FloatArray, FloatArray]:
-        a, b, *_ = _kernel(theta, mu_f, geometry, sg, wedge)
+    if grid is not None and (
+        grid.mu != mu_f
+        or grid.geometry != geometry
+        or grid.bounds_rad != (lo, hi)
+        or grid.sense != sg
+        or grid.wedge != bool(wedge)
+    ):
+        raise EstimationError(
+            f"grid: computed for mu={grid.mu!r}, {grid.geometry}, bounds {grid.bounds_rad}, "
+            f"sense {grid.sense:+.0f}, wedge={grid.wedge}; the estimate asks for mu={mu_f!r}, "
+            f"{geometry}, bounds {(lo, hi)}, sense {sg:+.0f}, wedge={bool(wedge)}"
+        )
+
+    def residual_matrix(
+        theta: FloatArray, ab: tuple[FloatArray, FloatArray] | None = None
+    ) -> tuple[FloatArray, FloatArray]:
+        a, b = _kernel(theta, mu_f, geometry, sg, wedge)[:2] if ab is None else ab
         r = a[:, None] * fx + b[:, None] * fz - my
         if fit_moment_bias:
             bias = np.median(r, axis=1) if loss == "l1" else r.mean(axis=1)
@@ -141,18 +245,32 @@ def estimate_tilt(
             bias = np.zeros(theta.size)
         return r, bias
 
-    grid = np.linspace(lo, hi, _N_COARSE)
-    r_coarse, _ = residual_matrix(grid)
+    if grid is None:
+        coarse = np.linspace(lo, hi, _N_COARSE)
+        r_coarse, _ = residual_matrix(coarse)
+    else:
+        coarse = grid.coarse_rad
+        r_coarse, _ = residual_matrix(coarse, (grid.coarse_a, grid.coarse_b))
     costs = loss_values(r_coarse, loss, f_scale_nm)
     k = int(np.argmin(costs))
-    alternatives = _alternatives(grid, loss_values(r_coarse, "l2", f_scale_nm), k, n)
-    t_grid, c_grid = grid, costs
-    for _ in range(_N_LEVELS):
-        a_lo = t_grid[max(k - 1, 0)]
-        a_hi = t_grid[min(k + 1, t_grid.size - 1)]
-        t_grid = np.linspace(a_lo, a_hi, _N_FINE)
-        c_grid = loss_values(residual_matrix(t_grid)[0], loss, f_scale_nm)
+    alternatives = _alternatives(coarse, loss_values(r_coarse, "l2", f_scale_nm), k, n)
+    t_grid, c_grid = coarse, costs
+    path: list[int] = [k]  # the indices chosen so far, coarse first
+    for level in range(_N_LEVELS):
+        if grid is None:
+            t_grid = _refine(t_grid, k)
+            r_fine, _ = residual_matrix(t_grid)
+        else:
+            at = tuple(path)
+            tables = (
+                (grid.fine1_rad, grid.fine1_a, grid.fine1_b),
+                (grid.fine2_rad, grid.fine2_a, grid.fine2_b),
+            )[level]
+            t_grid = tables[0][at]
+            r_fine, _ = residual_matrix(t_grid, (tables[1][at], tables[2][at]))
+        c_grid = loss_values(r_fine, loss, f_scale_nm)
         k = int(np.argmin(c_grid))
+        path.append(k)
     theta_hat = float(t_grid[k])
     if 0 < k < t_grid.size - 1:
         c0, c1, c2 = c_grid[k - 1], c_grid[k], c_grid[k + 1]
@@ -161,12 +279,27 @@ def estimate_tilt(
             step = t_grid[1] - t_grid[0]
             theta_hat = float(t_grid[k] + 0.5 * step * (c0 - c2) / den)
 
-    r_hat, bias_arr = residual_matrix(np.array([theta_hat]))
+    # the model at θ̂ and at θ̂ ± h (for σ_θ) in one evaluation (elementwise: the same numbers)
+    h = 1e-5 * max(1.0, theta_hat)
+    t_std = np.clip(np.array([theta_hat - h, theta_hat + h]), lo, hi)
+    at_hat = _kernel(np.concatenate([[theta_hat], t_std]), mu_f, geometry, sg, wedge)
+    r_hat, bias_arr = residual_matrix(np.array([theta_hat]), (at_hat[0][:1], at_hat[1][:1]))
     bias = -float(bias_arr[0])  # measured = model + bias
     r = r_hat[0]
     rms = float(np.sqrt(np.mean(r * r)))
     std, slope = _theta_std(
-        theta_hat, r, fx, fz, mu_f, geometry, sg, wedge, fit_moment_bias, lo, hi
+        theta_hat,
+        r,
+        fx,
+        fz,
+        mu_f,
+        geometry,
+        sg,
+        wedge,
+        fit_moment_bias,
+        lo,
+        hi,
+        ab=(at_hat[0][1:], at_hat[1][1:]),
     )
     if moment_bias_std_nm > 0.0 and not fit_moment_bias:
         std_bias = moment_bias_std_nm / slope if slope > 0.0 else math.inf
@@ -179,7 +312,7 @@ def estimate_tilt(
             ),
         )
 
-    _, _, d1x, d1z, d2x, d2z = _kernel(np.array([theta_hat]), mu_f, geometry, sg, wedge)
+    d1x, d1z, d2x, d2z = (v[:1] for v in at_hat[2:])
     det = d1x * d2z - d2x * d1z
     t1 = (d2z * fx - d2x * fz) / det
     t2 = (-d1z * fx + d1x * fz) / det
@@ -298,11 +431,14 @@ def _theta_std(
     fit_bias: bool,
     lo: float,
     hi: float,
+    ab: tuple[FloatArray, FloatArray] | None = None,
 ) -> tuple[float, float]:
-    """Gauss–Newton σ_θ = σ_res / ||∂m̂/∂θ|| (bias column projected out), and |mean ∂m̂/∂θ|."""
+    """Gauss–Newton σ_θ = σ_res / ||∂m̂/∂θ|| (bias column projected out), and |mean ∂m̂/∂θ|.
+
+    ``ab``: the model's A, B at the two points θ ± h (clipped to the bounds), if computed."""
     h = 1e-5 * max(1.0, theta)
     t = np.clip(np.array([theta - h, theta + h]), lo, hi)
-    a, b, *_ = _kernel(t, mu, geometry, sense, wedge)
+    a, b = _kernel(t, mu, geometry, sense, wedge)[:2] if ab is None else ab
     jac = ((a[1] - a[0]) * fx + (b[1] - b[0]) * fz) / (t[1] - t[0])
     dof = r.size - 1 - int(fit_bias)
     slope = abs(float(jac.mean()))
