@@ -655,11 +655,12 @@ class ThreeStageStrategy(Controller):
         (the estimate then says why)."""
         if self._grid is None:
             c = self.config
+            lo, hi = (math.radians(v) for v in c.theta_bounds_deg)
             try:
                 self._grid = tilt_grid(
                     c.mu,
                     self.geometry,
-                    theta_bounds_rad=tuple(math.radians(v) for v in c.theta_bounds_deg),
+                    theta_bounds_rad=(lo, hi),
                     sense=1 if c.probe_rock_rate_rad_s >= 0 else -1,
                     wedge=c.wedge,
                 )

@@ -73,6 +73,22 @@ ARRAYS: dict[str, tuple[int | str, ...]] = {
 }
 
 
+#: the float64 arrays of a step, in the order of the recorder's one row per step
+_FLOAT_ROW = (
+    "t_s",
+    "wrench_pbar",
+    "pos_world_pbar",
+    "quat_world_pbar",
+    "q",
+    "command",
+    "s_p",
+    "gt_depth_m",
+    "gt_pos_h_p",
+    "gt_rotvec_h_p",
+    "gt_wrench_pbar",
+)
+_ZERO6 = np.zeros(6)
+
 #: stored types of the arrays that are not float64
 _DTYPES: dict[str, type] = {
     "stage": np.int16,
@@ -217,6 +233,9 @@ class EpisodeRecorder:
         self._n = 0
         self._cap = 0
         self._buf: dict[str, np.ndarray] = {}
+        self._cols: dict[str, tuple[int, int]] = {}
+        self._width = 0
+        self._rows = np.zeros((0, 0))
         self._grow(4096)
         m = sim.model
         self._plate_pose = [
@@ -234,13 +253,30 @@ class EpisodeRecorder:
             names.append(name)
         return names.index(name)
 
+    def _dim(self, s: int | str) -> int:
+        return self._dims[s] if isinstance(s, str) else s
+
     def _grow(self, cap: int) -> None:
         """Room for ``cap`` rows (the rows so far kept)."""
-        for k, shape in ARRAYS.items():
-            dims = tuple(self._dims[s] if isinstance(s, str) and s != "N" else s for s in shape)
-            arr = np.zeros((cap, *dims[1:]), dtype=_DTYPES.get(k, np.float64))
-            if k in self._buf:
-                arr[: self._n] = self._buf[k][: self._n]
+        n = self._n
+        if not self._cols:
+            width = 0
+            for k in _FLOAT_ROW:
+                size = int(np.prod([self._dim(s) for s in ARRAYS[k][1:]], dtype=int))
+                self._cols[k] = (width, width + size)
+                width += size
+            self._width = width
+        rows = np.zeros((cap, self._width))
+        if n:
+            rows[:n] = self._rows[:n]
+        self._rows = rows
+        for k in ARRAYS:
+            if k in self._cols:
+                continue
+            dims = tuple(self._dim(s) for s in ARRAYS[k][1:])
+            arr: np.ndarray = np.zeros((cap, *dims), dtype=_DTYPES.get(k, np.float64))
+            if n:
+                arr[:n] = self._buf[k][:n]
             self._buf[k] = arr
         self._cap = cap
 
@@ -257,39 +293,45 @@ class EpisodeRecorder:
         """Add one control step (the observation after it and the command that led to it).
 
         The truth is the simulator's state now (:meth:`Sim.step_truth`, what the step already
-        computed; the same numbers as ``ground_truth()``)."""
+        computed; the same numbers as ``ground_truth()``). The float64 arrays of a step go into
+        one preallocated row (one copy), the others into their own preallocated arrays."""
         i = self._n
         if i == self._cap:
             self._grow(2 * self._cap)
         b = self._buf
         si = self._index(self.stage_names, stage)
-        if not self.stages or self.stages[-1]["name"] != stage:
-            if self.stages:
-                self.stages[-1]["t_end_s"] = obs.t_s
-            self.stages.append({"name": stage, "t_start_s": obs.t_s, "t_end_s": obs.t_s})
-        self.stages[-1]["t_end_s"] = obs.t_s
-        b["t_s"][i] = obs.t_s
-        b["wrench_pbar"][i] = obs.wrench_pbar
+        stages = self.stages
+        if not stages or stages[-1]["name"] != stage:
+            if stages:
+                stages[-1]["t_end_s"] = obs.t_s
+            stages.append({"name": stage, "t_start_s": obs.t_s, "t_end_s": obs.t_s})
+        stages[-1]["t_end_s"] = obs.t_s
         T = obs.T_world_pbar
-        b["pos_world_pbar"][i] = T[:3, 3]
-        b["quat_world_pbar"][i] = quat_from_matrix_f(T[:3, :3])
-        b["q"][i] = obs.q
-        if command is not None:  # else the zeros the row was made with
-            b["command"][i] = command
+        gt = self.sim.step_truth()
+        T_h_p = gt.T_h_p
+        # the order of _FLOAT_ROW
+        self._rows[i] = np.concatenate(
+            (
+                (obs.t_s,),
+                obs.wrench_pbar,
+                T[:3, 3],
+                quat_from_matrix_f(T[:3, :3]),
+                obs.q,
+                _ZERO6 if command is None else command,
+                (s_p,),
+                gt.peg_depth_m,
+                T_h_p[:3, 3],
+                so3_log_f(T_h_p[:3, :3]),
+                gt.wrench_true_pbar,
+            )
+        )
         b["stage"][i] = si
         b["substate"][i] = self._index(self.substate_names, substate)
-        b["s_p"][i] = s_p
         b["branch"][i] = branch
-        gt = self.sim.step_truth()
-        b["gt_depth_m"][i] = gt.peg_depth_m
-        b["gt_pos_h_p"][i] = gt.T_h_p[:3, 3]
-        b["gt_rotvec_h_p"][i] = so3_log_f(gt.T_h_p[:3, :3])
-        b["gt_wrench_pbar"][i] = gt.wrench_true_pbar
         if self.record_contacts:
-            count, pos, frc = self.sim.largest_contacts(MAX_CONTACTS)
-            b["contact_count"][i] = count
-            b["contact_pos"][i] = pos
-            b["contact_force"][i] = frc
+            b["contact_count"][i] = self.sim.largest_contacts(
+                MAX_CONTACTS, b["contact_pos"][i], b["contact_force"][i]
+            )
         self._n = i + 1
 
     def event(self, t_s: float, kind: str, **values: Any) -> None:
@@ -299,7 +341,14 @@ class EpisodeRecorder:
     def finish(self, outcome: Outcome, **extra_meta: Any) -> Episode:
         sim = self.sim
         n = self._n
-        arrays = {k: self._buf[k][:n].copy() for k in ARRAYS}
+        arrays: dict[str, np.ndarray] = {}
+        for k, shape in ARRAYS.items():
+            if k in self._cols:
+                a, b = self._cols[k]
+                dims = tuple(self._dim(s) for s in shape[1:])
+                arrays[k] = self._rows[:n, a:b].reshape((n, *dims)).copy()
+            else:
+                arrays[k] = self._buf[k][:n].copy()
         meta: dict[str, Any] = {
             "format": FORMAT,
             "version": VERSION,

@@ -510,7 +510,7 @@ class Sim:
         np.less_equal(lo, self._box_t_hi + margin, out=cond)
         ok &= cond
         ok[above_tip] = False
-        self._set_reach(ok.any(axis=0))
+        self._set_reach(np.asarray(ok.any(axis=0)))
 
     def _set_reach(self, reach: np.ndarray | None) -> None:
         """Ring boxes' collision on where ``reach`` (None: none), writing the model only when
@@ -720,19 +720,19 @@ class Sim:
         force_world = np.einsum("ki,kij->kj", f, frame)
         return con.pos[:n], force_world
 
-    def largest_contacts(self, k: int) -> tuple[int, np.ndarray, np.ndarray]:
-        """The number of contacts and the ``k`` largest (by force magnitude, the order of
-        ``np.argsort`` on −|f|): positions and forces on geom2, world, float32 ``(k, 3)``
-        each (zero rows past the count). For recording; ground truth."""
-        pos = np.zeros((k, 3), dtype=np.float32)
-        frc = np.zeros((k, 3), dtype=np.float32)
+    def largest_contacts(self, k: int, pos_out: np.ndarray, force_out: np.ndarray) -> int:
+        """The number of contacts; the ``k`` largest (by force magnitude, in the order of
+        ``np.argsort`` on −|f|) written into ``pos_out`` and ``force_out`` ((k, 3) each:
+        positions and forces on geom2, world; rows past the count are left as they are). For
+        recording; ground truth."""
         n = self.data.ncon
         if n:
             p, f = self._contact_arrays()
             order = np.argsort(-np.linalg.norm(f, axis=1))[:k]
-            pos[: len(order)] = p[order]
-            frc[: len(order)] = f[order]
-        return n, pos, frc
+            m = len(order)
+            pos_out[:m] = p[order]
+            force_out[:m] = f[order]
+        return int(n)
 
     def step_truth(self) -> StepTruth:
         """The truth an episode recorder takes every step (depths, T_h_p, true wrench): the
