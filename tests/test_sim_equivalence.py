@@ -131,3 +131,17 @@ def test_the_increment_transform_is_so3_exp_and_the_offset_bit_for_bit() -> None
         want[:3, 3] = delta[:3]
         want[3] = (0.0, 0.0, 0.0, 1.0)
         assert np.array_equal(increment_T(delta), want)
+
+
+def test_the_cull_s_stacked_projection_is_the_two_separate_products_bit_for_bit(
+    tiny_ur5e_sim,  # type: ignore[no-untyped-def]
+) -> None:
+    """Sim._cull projects the pegs on the boxes' normals and tangents in one product."""
+    sim = tiny_ur5e_sim
+    n, t = sim._box_n_hb, sim._box_t_hb
+    rng = np.random.default_rng(4)
+    for _ in range(2000):
+        x = rng.standard_normal((sim.peg_set.n_pegs, 3)) * rng.choice([1e-3, 1e-2, 0.1])
+        both = x @ sim._box_nt_hb.T
+        assert np.array_equal(both[:, : len(n)], x @ n.T)
+        assert np.array_equal(both[:, len(n) :], x @ t.T)

@@ -220,11 +220,13 @@ class Sim:
         self._through_reach = self.peg_set.hole_radius_m + self.peg_set.chamfer_mm * 1e-3 + 5e-4
         self._roots_b = np.column_stack([self.peg_set.layout_m, np.zeros(self.peg_set.n_pegs)])
         self._cull_lever = self.peg_set.peg_length_m + self.peg_set.peg_plate_radius_mm / 1000.0
-        shape = (self.peg_set.n_pegs, len(box_ids))
+        shape = (self.peg_set.n_pegs, 2 * len(box_ids))
         self._cull_buf = {
             **{k: np.empty(shape) for k in ("pr", "pt", "hi", "lo")},
             **{k: np.empty(shape, dtype=bool) for k in ("ok", "cond")},
+            "thr": np.empty(2 * len(box_ids)),
         }
+        self._box_nt_hb = np.vstack([self._box_n_hb, self._box_t_hb])
         self._reach: np.ndarray | None = None
         self._obs_T_world_pbar: np.ndarray | None = None
         self._obs_id = -1
@@ -488,27 +490,26 @@ class Sim:
         b = self._cull_buf
         pr, pt, hi, lo, ok, cond = b["pr"], b["pt"], b["hi"], b["lo"], b["ok"], b["cond"]
         r = self.peg_set.peg_radius_m
+        nb = len(self._box_ids)
         # a box lies between its inner-face plane and a plane beyond its far side, and within
-        # its tangential half-width: three separating axes
-        np.matmul(roots, self._box_n_hb.T, out=pr)  # (n, B)
-        np.matmul(tips, self._box_n_hb.T, out=pt)
+        # its tangential half-width: three separating axes. Normal (first nb columns) and
+        # tangent projections in one product each (the same numbers as two: checked in
+        # tests/test_sim_equivalence.py)
+        np.matmul(roots, self._box_nt_hb.T, out=pr)  # (n, 2B)
+        np.matmul(tips, self._box_nt_hb.T, out=pt)
         np.maximum(pr, pt, out=hi)
         hi += r
-        np.greater_equal(hi, self._box_o - margin_near, out=ok)  # sup >= o − margin_near
         np.minimum(pr, pt, out=lo)
         lo -= r
-        np.less_equal(lo, self._box_o_far + margin, out=cond)  # inf <= o_far + margin
+        thr = b["thr"]
+        np.subtract(self._box_o, margin_near, out=thr[:nb])  # sup >= o − margin_near
+        np.subtract(self._box_t_lo, margin, out=thr[nb:])  # and within the tangential span
+        np.greater_equal(hi, thr, out=ok)
+        np.add(self._box_o_far, margin, out=thr[:nb])  # inf <= o_far + margin
+        np.add(self._box_t_hi, margin, out=thr[nb:])
+        np.less_equal(lo, thr, out=cond)
         ok &= cond
-        np.matmul(roots, self._box_t_hb.T, out=pr)
-        np.matmul(tips, self._box_t_hb.T, out=pt)
-        np.maximum(pr, pt, out=hi)
-        hi += r
-        np.greater_equal(hi, self._box_t_lo - margin, out=cond)
-        ok &= cond
-        np.minimum(pr, pt, out=lo)
-        lo -= r
-        np.less_equal(lo, self._box_t_hi + margin, out=cond)
-        ok &= cond
+        ok = ok[:, :nb] & ok[:, nb:]
         ok[above_tip] = False
         self._set_reach(np.asarray(ok.any(axis=0)))
 
