@@ -233,6 +233,7 @@ class Sim:
         T_tool_pbar = self.info.T_tool_pbar
         self._R_pbar_ft = T_tool_pbar[:3, :3].T  # ft site frame == tool frame
         self._p_pbar_ft = -T_tool_pbar[:3, :3].T @ T_tool_pbar[:3, 3]
+        self._p_pbar_ft_f = tuple(self._p_pbar_ft.tolist())
 
     # -- public API ------------------------------------------------------------------------
 
@@ -555,20 +556,31 @@ class Sim:
         )
 
     def _to_pbar(self, w_ft: np.ndarray) -> np.ndarray:
+        """A sensor-frame wrench in {p̄} about O_p̄: f = R f_ft, t = R t_ft + p × f (the
+        products by numpy, the cross product and the sum in floats: elementwise, the same
+        numbers)."""
         R = self._R_pbar_ft
-        out = np.empty(6)
-        f = R @ w_ft[:3]
-        out[:3] = f
-        out[3:] = R @ w_ft[3:] + _cross(self._p_pbar_ft, f)
-        return out
+        f0, f1, f2 = (R @ w_ft[:3]).tolist()
+        t0, t1, t2 = (R @ w_ft[3:]).tolist()
+        p0, p1, p2 = self._p_pbar_ft_f
+        return np.array(
+            [
+                f0,
+                f1,
+                f2,
+                t0 + (p1 * f2 - p2 * f1),
+                t1 + (p2 * f0 - p0 * f2),
+                t2 + (p0 * f1 - p1 * f0),
+            ]
+        )
 
     def _body_T(self, bid: int) -> np.ndarray:
         """A body's world pose from MuJoCo's kinematics, 4x4 (a new array)."""
-        T = np.empty((4, 4))
-        T[:3, :3] = self.data.xmat[bid].reshape(3, 3)
-        T[:3, 3] = self.data.xpos[bid]
-        T[3] = _LAST_ROW
-        return T
+        r00, r01, r02, r10, r11, r12, r20, r21, r22 = self.data.xmat[bid].tolist()
+        x, y, z = self.data.xpos[bid].tolist()
+        return np.array(
+            [[r00, r01, r02, x], [r10, r11, r12, y], [r20, r21, r22, z], [0.0, 0.0, 0.0, 1.0]]
+        )
 
     def _observe(self) -> Observation:
         d = self.data
