@@ -252,7 +252,11 @@ def print_part(part: str, res: dict, base: dict | None = None) -> None:
     elif part == "demo":
         print(f"\n## multipih demo (Q1 seed 0, UR5e): real-time factor\n{head}")
         for k in ("rtf_wall", "rtf_cpu", "wall_s", "cpu_s", "sim_s"):
-            print(f"    {k:8} {cell(res[k], None if base is None else base[k])}")
+            b = None if base is None else base[k]
+            if k.startswith("rtf") and b is not None:  # higher is better: after / before
+                print(f"    {k:8} {b:10.2f} {res[k]:10.2f} {res[k] / b:7.2f}x")
+            else:
+                print(f"    {k:8} {cell(res[k], b)}")
     else:
         print(f"\n## where a control step goes (CPU µs per step, inclusive, demo)\n{head}")
         for k, v in sorted(res["us_per_step"].items(), key=lambda kv: -kv[1]):
