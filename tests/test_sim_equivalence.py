@@ -99,7 +99,11 @@ def test_the_true_wrench_in_floats_is_numpys_transposed_product_bit_for_bit(
     tiny_ur5e_sim,  # type: ignore[no-untyped-def]
 ) -> None:
     """Sim._true_wrench_ft sums Rᵀ·v in floats; it must be the numbers of ``R.T @ v``."""
-    from multipih.sim.simulator import _cross
+
+    def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:  # the simulator's former helper
+        return np.array(
+            [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+        )
 
     sim = tiny_ur5e_sim
     sim.reset(0)

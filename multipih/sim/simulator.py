@@ -49,14 +49,6 @@ _WARNING_IDS = np.array(
 )
 
 
-def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """3-vector cross product without np.cross's overhead (~15 µs a call)."""
-    return np.array(
-        [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
-    )
-
-
-_LAST_ROW = np.array([0.0, 0.0, 0.0, 1.0])
 _ROWS3 = np.arange(3)
 
 
@@ -439,10 +431,10 @@ class Sim:
     def _cull(self) -> None:
         """Switch off ring boxes that no peg can reach during the coming control period.
 
-        The same arithmetic as the first version (the same numpy calls on the same operands,
-        so the same numbers), with preallocated (pegs x boxes) buffers, the flange pose of the
-        last observation (the state it was computed from) and no box test at all when every
-        peg is above the plate."""
+        The same numbers as the first version (tests/test_sim_equivalence.py), with
+        preallocated (pegs x boxes) buffers, the flange pose of the last observation (the
+        state it was computed from) and no box test at all when every peg is above the
+        plate."""
         d = self.data
         R = d.xmat[self._bid_plate].reshape(3, 3)
         p = d.xpos[self._bid_plate]
