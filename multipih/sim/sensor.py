@@ -77,6 +77,16 @@ class SensorModel:
         self._res = np.asarray(config.resolution)
         self._range = np.asarray(config.range_abs)
         self._has_res = bool(np.any(self._res > 0))
+        self._res_mask = self._res > 0
+        self._res_all = bool(np.all(self._res_mask))
+        self._res_div = np.where(self._res_mask, self._res, 1.0)
+        self._lo = -self._range
+        self._sat = self._range - 1e-12
+        self._sat_f = tuple(self._sat.tolist())
+        self._lo_f = tuple(self._lo.tolist())
+        self._range_f = tuple(self._range.tolist())
+        self._walk_f = tuple(self._walk.tolist())
+        self._noise_f = tuple(self._noise.tolist())
         self._alpha = (
             1.0
             if config.lowpass_hz is None
@@ -91,12 +101,15 @@ class SensorModel:
         self._rng = rng
         self._k = self._BLOCK
         self._normals = np.zeros((0, 12))
-        self._bias = np.zeros(6)
-        self._filt = np.zeros(6) if initial is None else np.array(initial, dtype=float)
+        # bias and filter state as float lists: six elementwise updates per step cost less
+        # in float arithmetic than as numpy calls, with the same numbers
+        self._bias = [0.0] * 6
+        self._filt = [0.0] * 6 if initial is None else np.array(initial, dtype=float).tolist()
         self._offset = np.zeros(6)  # tared in free space before the episode: no offset
+        self._offset_f = self._offset.tolist()
         self._hist = np.zeros((max(1, round(self.TARE_WINDOW_S / self.dt_s)), 6))
         self._n_hist = 0
-        self._held = self._quantise(self._filt - self._offset)
+        self._held = self._quantise(np.array(self._filt) - self._offset)
         self._since_sample = math.inf
 
     TARE_WINDOW_S = 0.25
@@ -109,12 +122,16 @@ class SensorModel:
         the whole window before asking.
         """
         n = min(self._n_hist, len(self._hist))
-        self._offset = self._hist[:n].mean(axis=0) if n else self._filt.copy()
+        self._offset = self._hist[:n].mean(axis=0) if n else np.array(self._filt)
+        self._offset_f = self._offset.tolist()
 
     def _quantise(self, w: np.ndarray) -> np.ndarray:
+        """To the resolution, rounding half to even (``np.rint`` is ``np.round`` here)."""
         if self._has_res:
-            r = np.where(self._res > 0, self._res, 1.0)
-            w = np.where(self._res > 0, np.round(w / r) * r, w)
+            r = self._res_div
+            q = np.rint(w / r)
+            q *= r
+            w = q if self._res_all else np.where(self._res_mask, q, w)
         return w
 
     _BLOCK = 1024
@@ -130,10 +147,23 @@ class SensorModel:
 
     def update(self, wrench_true: np.ndarray) -> None:
         """Advance one physics step with the true wrench (sensor frame)."""
-        z = self._draw()
-        self._bias += self._walk * z[:6]
-        noisy = wrench_true + self._bias + self._noise * z[6:]
-        self._filt += self._alpha * (noisy - self._filt)
+        # per axis, in float arithmetic (elementwise IEEE operations: the numbers of the
+        # vector form  bias += walk·z₁;  noisy = (w + bias) + noise·z₂;  filt += α·(noisy − filt))
+        z = self._draw().tolist()
+        bias, filt, walk, noise, alpha = (
+            self._bias,
+            self._filt,
+            self._walk_f,
+            self._noise_f,
+            self._alpha,
+        )
+        noisy = [0.0] * 6
+        for i, w in enumerate(wrench_true.tolist()):
+            b = bias[i] + walk[i] * z[i]
+            bias[i] = b
+            x = (w + b) + noise[i] * z[6 + i]
+            noisy[i] = x
+            filt[i] = filt[i] + alpha * (x - filt[i])
         self._hist[self._n_hist % len(self._hist)] = noisy
         self._n_hist += 1
         self._since_sample += self.dt_s
@@ -142,13 +172,28 @@ class SensorModel:
             if self.config.dropout_prob > 0 and self._rng.random() < self.config.dropout_prob:
                 self._held = np.full(6, np.nan)
             else:
-                w = np.clip(self._filt - self._offset, -self._range, self._range)
-                self._held = self._quantise(w)
+                # np.clip(filt − offset, −range, range): max, then min (NaN stays NaN)
+                v = [
+                    min(max(f - o, lo), hi)
+                    for f, o, lo, hi in zip(
+                        filt, self._offset_f, self._lo_f, self._range_f, strict=True
+                    )
+                ]
+                self._held = self._quantise(np.array(v))
 
     @property
     def reading(self) -> np.ndarray:
         """The last sample (a copy)."""
         return self._held.copy()
 
+    @property
+    def held(self) -> np.ndarray:
+        """The last sample itself (no copy; read it, do not keep or change it)."""
+        return self._held
+
+    def saturated_now(self) -> bool:
+        """``saturated(held)``, in float comparisons (NaN compares False, as in numpy)."""
+        return any(abs(x) >= s for x, s in zip(self._held.tolist(), self._sat_f, strict=True))
+
     def saturated(self, reading: np.ndarray) -> bool:
-        return bool(np.any(np.abs(reading) >= self._range - 1e-12))
+        return bool((np.abs(reading) >= self._sat).any())
