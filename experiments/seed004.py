@@ -25,28 +25,17 @@ from pathlib import Path
 from multipih.experiment import pipeline
 from multipih.experiment.episode import git_revision
 from multipih.experiment.options import json_nan
-from multipih.scenario import SEED004_SAC_SV_SR, SEED004_SCENARIOS
+from multipih.experiment.seed004_tables import paper_cell
+from multipih.scenario import SEED004_LABELS, SEED004_SAC_SV_SR, SEED004_SCENARIOS
 
 ROOT = Path(__file__).resolve().parent.parent
 #: SAC-SV's assembly times in seed 004's Table 2 [s] (mean, std), a 4-lead THT part
 SAC_SV_TIME = {
-    "none": (1.90, 0.19),
-    "pos2": (1.79, 0.22),
-    "pos5": (3.45, 1.44),
-    "rot3": (1.95, 0.21),
-    "rot7": (2.52, 0.78),
-    "pos2rot3": (2.07, 0.32),
-    "pos5rot7": (4.16, 1.49),
+    k: (c.time_mean_s, c.time_std_s)
+    for k in SEED004_SCENARIOS
+    for c in [paper_cell("1a", "SAC-SV", k)]
 }
-LABELS = {
-    "none": "no noise",
-    "pos2": "±2 mm",
-    "pos5": "±5 mm",
-    "rot3": "±3°",
-    "rot7": "±7°",
-    "pos2rot3": "±2 mm ±3°",
-    "pos5rot7": "±5 mm ±7°",
-}
+LABELS = SEED004_LABELS
 
 
 def run_one(out: Path, set_name: str, scenario: str, trials: int, args: argparse.Namespace) -> None:

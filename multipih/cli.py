@@ -16,7 +16,15 @@ from multipih import __version__
 from multipih.exceptions import MultipihError
 from multipih.experiment.options import json_text
 
-EXPERIMENTS = ("estimation", "stage1", "table3", "pipeline", "monitoring", "segmentation")
+EXPERIMENTS = (
+    "estimation",
+    "stage1",
+    "table3",
+    "pipeline",
+    "monitoring",
+    "segmentation",
+    "robustness",
+)
 COMMANDS = ("demo", "view")  # modules multipih.<name>_cli with add_arguments / run, if present
 
 

@@ -93,6 +93,16 @@ SEED004_SCENARIOS: dict[str, tuple[float, float]] = {
     "pos2rot3": (2.0, 3.0),
     "pos5rot7": (5.0, 7.0),
 }
+#: the scenarios' names as seed 004's tables head their columns
+SEED004_LABELS: dict[str, str] = {
+    "none": "no noise",
+    "pos2": "±2 mm",
+    "pos5": "±5 mm",
+    "rot3": "±3°",
+    "rot7": "±7°",
+    "pos2rot3": "±2 mm ±3°",
+    "pos5rot7": "±5 mm ±7°",
+}
 #: SAC-SV's success rates in seed 004's Table 2 [%], the paper's best method, per scenario
 SEED004_SAC_SV_SR = {
     "none": 100,

@@ -25,6 +25,7 @@ import numpy as np
 
 from multipih._validate import check_range, check_seed
 from multipih.control.baseline import METHODS, BaselineConfig, BaselineController, BaselinePrior
+from multipih.control.upright import UprightStrategy
 from multipih.exceptions import ConfigError
 from multipih.geometry import PegHoleSet, load_set
 from multipih.model import SceneConfig
@@ -115,6 +116,7 @@ def run_baseline_episode(
     *,
     drive: str = "ur5e",
     sim: Sim | None = None,
+    hole_pose: InitialDeviation | None = None,
     **overrides: Any,
 ) -> dict[str, Any]:
     """One episode of a baseline on a set in a scenario; returns its row.
@@ -127,6 +129,10 @@ def run_baseline_episode(
         seed: draws the truth (and seeds the sensor noise and the random search).
         drive: the robot drive (``"ur5e"`` default, ``"wrist"`` for fast sweeps).
         sim: a simulator to reuse (default: one cached per set and drive).
+        hole_pose: the hole plate's truth (its ``hole_offset_h_m`` and ``hole_rot_h_rad``; the
+            rest is ignored), drawn by the caller from the scenario's spread — ``experiment
+            robustness`` gives every method the hole plate ``experiment pipeline`` draws for the
+            seed; default: :func:`~multipih.scenario.draw_hole_pose` from ``default_rng(seed)``.
         **overrides: :class:`BaselineConfig` fields (``budget_s``, ``search_speed_m_s``, ...).
 
     Returns:
@@ -141,10 +147,20 @@ def run_baseline_episode(
     a_mm, b_deg = scenario_spread(scenario)
     sim = sim or baseline_sim(peg_set, drive)
     spec = sim.peg_set
-    rng = np.random.default_rng(seed)
-    spread = TruthSpread(tilt_deg=0.0, rot_x_deg=0.0, rot_z_deg=0.0, offset_mm=a_mm, yaw_deg=b_deg)
-    truth = replace(
-        draw_hole_pose(spread, rng), start_h_m=(0.0, 0.0, spec.peg_length_m + START_GAP_M)
+    if hole_pose is None:
+        rng = np.random.default_rng(seed)
+        spread = TruthSpread(
+            tilt_deg=0.0, rot_x_deg=0.0, rot_z_deg=0.0, offset_mm=a_mm, yaw_deg=b_deg
+        )
+        hole_pose = draw_hole_pose(spread, rng)
+    elif not isinstance(hole_pose, InitialDeviation):
+        raise ConfigError(
+            f"hole_pose: expected an InitialDeviation, got {type(hole_pose).__name__}"
+        )
+    truth = InitialDeviation(
+        hole_offset_h_m=hole_pose.hole_offset_h_m,
+        hole_rot_h_rad=hole_pose.hole_rot_h_rad,
+        start_h_m=(0.0, 0.0, spec.peg_length_m + START_GAP_M),
     )
     ctrl = make_baseline(sim, method, position_tol_mm=a_mm, seed=seed, **overrides)
     row = run_baseline(sim, ctrl, truth, seed)
@@ -159,9 +175,11 @@ def run_baseline_episode(
 
 
 def run_baseline(
-    sim: Sim, ctrl: BaselineController, truth: InitialDeviation, seed: int
+    sim: Sim, ctrl: BaselineController | UprightStrategy, truth: InitialDeviation, seed: int
 ) -> dict[str, Any]:
-    """Run one baseline episode from ``truth`` (the simulator's reset) to its end; its row."""
+    """Run one baseline episode from ``truth`` (the simulator's reset) to its end; its row.
+    Also runs multipih's upright strategy (:class:`~multipih.control.upright.UprightStrategy`,
+    the same interface)."""
     method = ctrl.config.method
     t0 = time.perf_counter()
     obs = sim.reset(seed, truth)

@@ -1,0 +1,218 @@
+"""multipih's strategy for a part held upright: stage 1's spiral search, then stage 3.
+
+The three-stage strategy (:mod:`multipih.strategy`) starts from a tilted grasp (θ₀ ≈ 40°): stage
+1 brings the hull tips into their holes' outward rims, stage 2 estimates the tilt, stage 3 rights
+the plate and inserts. A part held upright (seed 004's THT parts: the gripper holds the body
+level, the leads pointing down) has no tilt to use — and THT4 cannot be tilted at all: at 40° its
+13 mm body meets the board before the leads reach the constrained state
+(:func:`multipih.experiment.stage1.check_tilt_range`). What remains sensible of the strategy:
+
+1. **stage 1's search** with the only pattern that suits an upright part, the spiral
+   (:class:`~multipih.control.search.SpiralPath`, the path stage 1's ``"spiral"`` pattern walks):
+   a constant press along the hole axis, an Archimedean spiral in the plane around the start,
+   until the pegs **drop** into their holes. The directed search needs the tilted tips' outward
+   rims to block it, and its pitch (0.8 R) lets an upright part's pegs pass over holes that
+   catch them only within the radial clearance; the spiral here is the one seed 004's spiral
+   baseline walks (pitch 0.6 × 2 × the clearance, :class:`~multipih.control.baseline.
+   BaselineController` — the same search, run by that controller up to the drop);
+2. **stage 3's insertion** from the drop: Algorithm 1 (:class:`~multipih.control.
+   InsertionController`; method A, impedance on every axis but z, as the strategy runs it for a
+   set without a learned skill) pressing ``force_z_n`` along the axis, and stage 3's own
+   completion rule (:class:`~multipih.control.completion.CompletionDetector`) as the claim.
+
+Stage 2 (the tilt estimate and the compensating turn) has nothing to estimate and is left out.
+The baseline's safety stop (the filtered wrench) and time budget hold through both phases.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import asdict, dataclass, field
+from typing import Any
+
+import numpy as np
+
+from multipih.control.base import Controller
+from multipih.control.baseline import (
+    BaselineConfig,
+    BaselineController,
+    BaselinePrior,
+    BaselineStatus,
+)
+from multipih.control.completion import CompletionConfig, CompletionDetector
+from multipih.control.insertion import InsertionConfig, InsertionController
+from multipih.exceptions import ConfigError
+from multipih.sim.types import Observation, PoseIncrement
+
+#: the method's name in the experiments' rows and tables
+METHOD = "multipih"
+
+
+@dataclass(frozen=True)
+class UprightConfig:
+    """Parameters of the upright strategy.
+
+    Attributes:
+        search: the spiral search up to the drop (a :class:`BaselineConfig` with ``method``
+            ``"spiral"``); its safety stop (``force_limit_n``, ``torque_limit_nm``, on the
+            wrench through its low-pass) and ``budget_s`` (from reset) hold for the whole
+            episode.
+        insertion: stage 3's Algorithm 1 after the drop (method A: no learned regressor).
+        completion: stage 3's completion rule (the controller's claim).
+    """
+
+    search: BaselineConfig = field(default_factory=BaselineConfig)
+    insertion: InsertionConfig = field(default_factory=lambda: InsertionConfig(method="A"))
+    completion: CompletionConfig = field(default_factory=CompletionConfig)
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.search, BaselineConfig):
+            raise ConfigError(f"search: expected BaselineConfig, got {type(self.search).__name__}")
+        if self.search.method != "spiral":
+            raise ConfigError(f"search.method: expected 'spiral', got {self.search.method!r}")
+        if not isinstance(self.insertion, InsertionConfig):
+            raise ConfigError(
+                f"insertion: expected InsertionConfig, got {type(self.insertion).__name__}"
+            )
+        if self.insertion.needs_regressor:
+            raise ConfigError(
+                f"insertion.method: expected 'A' (no learned regressor), got "
+                f"{self.insertion.method!r}"
+            )
+        if not math.isclose(self.insertion.dt_s, self.search.admittance.dt_s):
+            raise ConfigError(
+                f"insertion.dt_s: expected the search's control period "
+                f"{self.search.admittance.dt_s}, got {self.insertion.dt_s!r}"
+            )
+        if not isinstance(self.completion, CompletionConfig):
+            raise ConfigError(
+                f"completion: expected CompletionConfig, got {type(self.completion).__name__}"
+            )
+
+    @property
+    def method(self) -> str:
+        return METHOD
+
+    def as_dict(self) -> dict[str, Any]:
+        ins = asdict(self.insertion)
+        ins["impedance"] = {
+            k: (np.asarray(v).tolist() if isinstance(v, np.ndarray) else v)
+            for k, v in ins["impedance"].items()
+        }
+        return {
+            "method": METHOD,
+            "search": self.search.as_dict(),
+            "insertion": ins,
+            "completion": asdict(self.completion),
+        }
+
+
+class UprightStrategy(Controller):
+    """Stage 1's spiral search, then stage 3's insertion (see the module docstring).
+
+    The interface of :class:`BaselineController` (``status``, ``done``, ``claimed_inserted``,
+    ``failure``, ``search_time_s``, ``catches_missed``, ``max_force_n``), so that one episode
+    loop (:func:`multipih.experiment.baselines.run_baseline`) runs both. ``status`` is
+    :attr:`BaselineStatus.INSERTING` from the drop on.
+    """
+
+    def __init__(self, config: UprightConfig, prior: BaselinePrior) -> None:
+        if not isinstance(config, UprightConfig):
+            raise ConfigError(f"config: expected UprightConfig, got {type(config).__name__}")
+        self.config = config
+        self.prior = prior
+        self.search = BaselineController(config.search, prior)
+        self.insertion = InsertionController(config.insertion)
+        self.completion = CompletionDetector(
+            config.completion, prior.T_world_h, config.insertion.dt_s
+        )
+        dt = config.search.admittance.dt_s
+        self._alpha = 1.0 - math.exp(-2.0 * math.pi * config.search.filter_cutoff_hz * dt)
+        self.inserting = False
+        self.t_insert_s: float | None = None
+        self._status_end: BaselineStatus | None = None
+        self._failure = ""
+        self._w = np.zeros(6)
+        self._max_f = 0.0
+
+    def reset(self, obs: Observation) -> None:
+        self.search.reset(obs)
+        self.completion.reset()
+        self.inserting = False
+        self.t_insert_s = None
+        self._status_end = None
+        self._failure = ""
+        self._t0 = float(obs.t_s)
+        self._w = np.asarray(obs.wrench_pbar, dtype=float).copy()
+        self._max_f = 0.0
+
+    # -- the BaselineController interface ------------------------------------------------------
+
+    @property
+    def status(self) -> BaselineStatus:
+        if self._status_end is not None:
+            return self._status_end
+        return BaselineStatus.INSERTING if self.inserting else self.search.status
+
+    @property
+    def done(self) -> bool:
+        return self.status.ended
+
+    @property
+    def claimed_inserted(self) -> bool:
+        return self.status is BaselineStatus.INSERTED
+
+    @property
+    def failure(self) -> str:
+        return self._failure if self._status_end is not None else self.search.failure
+
+    @property
+    def search_time_s(self) -> float:
+        return self.search.search_time_s
+
+    @property
+    def catches_missed(self) -> int:
+        return self.search.catches_missed
+
+    @property
+    def max_force_n(self) -> float:
+        """The largest filtered |f| so far [N] (the search's low-pass, both phases)."""
+        return max(self.search.max_force_n, self._max_f)
+
+    # -- the control period ----------------------------------------------------------------------
+
+    def _end(self, status: BaselineStatus, why: str) -> PoseIncrement:
+        self._status_end = status
+        self._failure = "" if status is BaselineStatus.INSERTED else why
+        return PoseIncrement.zero()
+
+    def step(self, obs: Observation) -> PoseIncrement:
+        if self.done:
+            return PoseIncrement.zero()
+        # the search's low-pass of the wrench, kept for the safety stop after the drop
+        self._w += self._alpha * (np.asarray(obs.wrench_pbar, dtype=float) - self._w)
+        if not self.inserting:
+            cmd = self.search.step(obs)
+            if self.search.status is not BaselineStatus.INSERTING:
+                return cmd  # searching, caught, or ended (the search's own end)
+            # the drop: stage 3 takes over from here
+            self.inserting = True
+            self.t_insert_s = float(obs.t_s)
+            self.insertion.reset(obs)
+            self.completion.reset()
+            return self.insertion.step(obs)
+        c = self.config.search
+        f_n = float(np.linalg.norm(self._w[:3]))
+        m_nm = float(np.linalg.norm(self._w[3:]))
+        self._max_f = max(self._max_f, f_n)
+        if f_n > c.force_limit_n or m_nm > c.torque_limit_nm:
+            return self._end(
+                BaselineStatus.FORCE_LIMIT,
+                f"wrench limit: |f| = {f_n:.2f} N (limit {c.force_limit_n} N), "
+                f"|m| = {m_nm:.3f} N·m (limit {c.torque_limit_nm} N·m)",
+            )
+        if float(obs.t_s) - self._t0 > c.budget_s:
+            return self._end(BaselineStatus.TIMEOUT, f"time budget {c.budget_s} s")
+        if self.completion.update(obs, float(obs.wrench_pbar[2])):
+            return self._end(BaselineStatus.INSERTED, "")
+        return self.insertion.step(obs)
