@@ -278,6 +278,7 @@ OUTPUTS = (
     "summary.json",
     "robustness.csv",
     "seed004_tables.csv",
+    "seed004_tables.md",
     "robustness.md",
 )
 
@@ -335,6 +336,8 @@ def _names(flag: str, values: Any, known: list[str]) -> list[str]:
     vals = check_sets(flag, values, what=f"of {known} or all")
     if vals == ["all"]:
         return list(known)
+    if "all" in vals:
+        raise ConfigError(f"{flag}: expected 'all' alone or names of {known}, got {vals}")
     bad = [v for v in vals if v not in known]
     if bad:
         raise ConfigError(f"{flag}: expected names of {known} or all, got {bad}")
@@ -602,8 +605,12 @@ def write_outputs(
         png = out / f"success_rate_{name}.png"
         _plot(png, name, peg_set, methods, scenarios, by, tilt_spread_deg)
         pngs.append(png)
-    lines += _paper_section()
+    lines.append(
+        "Seed 004's four tables in full (every method, success rates and times): "
+        "seed004_tables.md and seed004_tables.csv."
+    )
     (out / "robustness.md").write_text("\n".join(lines) + "\n", encoding="utf-8")
+    (out / "seed004_tables.md").write_text("\n".join(_paper_section()), encoding="utf-8")
     return pngs
 
 
@@ -617,7 +624,14 @@ def _paper_label(method: str) -> str:
 
 def _paper_section() -> list[str]:
     """Seed 004's four tables, transcribed (every method)."""
-    lines = ["## Seed 004's tables, transcribed", ""]
+    lines = [
+        "# Seed 004's Tables 2, 4, 5 and 6, transcribed",
+        "",
+        "Its real UR5e cell, 100 trials per cell; assembly time of the successes, mean ± std. "
+        "As printed, including Table 4's times of SAC-CV to SAC-Force, equal to Table 2's, and "
+        "its SAC-Force times beside success rates of 0 % (multipih.experiment.seed004_tables).",
+        "",
+    ]
     head = "| method | " + " | ".join(SEED004_LABELS.values()) + " |"
     sep = "|---" * (len(SEED004_SCENARIOS) + 1) + "|"
     for ct, table in COMPONENT_TABLES.items():
@@ -683,8 +697,10 @@ def _plot(
             ]
             ax.vlines(x, lo, hi, color="k", lw=0.8)
             ax.plot(x, p1a, ls="none", marker="_", ms=9, mew=1.6, color="k")
-    ax.plot([], [], ls="none", marker="_", ms=9, mew=1.6, color="k",
-            label="seed 004, same method: type 1a (range over 1a–3)")  # fmt: skip
+    if any(METHODS[m].paper for m in shown):
+        paper_label = "seed 004, the same method: type 1a (line: range over types 1a–3)"
+        ax.errorbar([], [], yerr=[], ls="none", marker="_", ms=9, mew=1.6, color="k", lw=0.8,
+                    label=paper_label)  # fmt: skip
     ax.set_xticks(range(len(scenarios)), [SEED004_LABELS[k] for k in scenarios], fontsize=8)
     ax.set_xlim(-0.6, len(scenarios) - 0.4)
     ax.set_ylim(0, 105)
@@ -693,7 +709,7 @@ def _plot(
     ax.set_title(
         f"{name}: seed 004's scenarios, {'/'.join(map(str, n))} trials per cell", fontsize=10
     )
-    ax.legend(fontsize=7.5, ncol=3, loc="upper center", bbox_to_anchor=(0.5, -0.1), frameon=False)
+    ax.legend(fontsize=7.5, ncol=2, loc="upper center", bbox_to_anchor=(0.5, -0.08), frameon=False)
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    fig.savefig(path, dpi=110, bbox_inches="tight")
     plt.close(fig)
