@@ -29,7 +29,7 @@ from typing import Any
 import numpy as np
 
 from multipih.control.upright import UprightConfig, UprightStrategy
-from multipih.exceptions import ConfigError
+from multipih.exceptions import ConfigError, MultipihError
 from multipih.experiment.options import add_sets_argument, check_sets, existing, json_text
 from multipih.experiment.runner import (
     add_force_new_argument,
@@ -356,7 +356,12 @@ def run(args: argparse.Namespace) -> int:
     sets = check_sets("--sets", args.sets)
     methods = _names("--methods", args.methods, list(METHODS))
     scenarios = _names("--scenarios", args.scenarios, list(SEED004_SCENARIOS))
-    specs_by_set = {s: load_set(s) for s in sets}  # a bad spec is refused before anything runs
+    specs_by_set = {}
+    for s in sets:  # a bad spec is refused before anything runs
+        try:
+            specs_by_set[s] = load_set(s)
+        except MultipihError as exc:
+            raise type(exc)(f"--sets: {exc}") from None
     names = [p.name for p in specs_by_set.values()]
     if len(set(names)) != len(names):
         raise ConfigError(f"--sets: expected sets with distinct names, got {names}")
