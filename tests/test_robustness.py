@@ -1,4 +1,4 @@
-"""``multipih experiment robustness``: seed 004's scenarios, paired truths, tables, resume, bad input."""
+"""``experiment robustness``: seed 004's scenarios, paired truths, tables, resume, bad input."""
 
 from __future__ import annotations
 
@@ -129,16 +129,17 @@ def test_the_strategy_trial_is_the_seed004_pipeline_trial(monkeypatch: pytest.Mo
         False,
     )
     truth = draw_scenario(load_set("Q1"), np.random.default_rng(4003), TruthSpread(**got["spread"]))
-    assert truth.truth.hole_offset_h_m == robustness.paired_hole_pose(
-        load_set("Q1"), "pos2", 4003
-    ).hole_offset_h_m
+    assert (
+        truth.truth.hole_offset_h_m
+        == robustness.paired_hole_pose(load_set("Q1"), "pos2", 4003).hole_offset_h_m
+    )
     assert row["variant"] == "three_stage"
     assert row["assembly_time_s"] == 30.0
     assert robustness.variant_of(load_set("THT4")) == "upright"  # its body meets the board at 40°
 
 
 def test_the_upright_strategy_searches_with_the_spiral_only() -> None:
-    with pytest.raises(ConfigError, match="search.method: expected 'spiral'"):
+    with pytest.raises(ConfigError, match=r"search\.method: expected 'spiral'"):
         UprightConfig(search=BaselineConfig(method="random"))
 
 
