@@ -44,19 +44,21 @@ def skew(v: np.ndarray) -> np.ndarray:
     return np.array([[0.0, -v[2], v[1]], [v[2], 0.0, -v[0]], [-v[1], v[0], 0.0]])
 
 
+def rodrigues_ab(th2: float) -> tuple[float, float]:
+    """Rodrigues' coefficients sin θ/θ and (1 − cos θ)/θ² of a rotation of θ² = ``th2`` (> 0)."""
+    th = math.sqrt(th2)
+    if th < 1e-4:  # series, accurate to 1e-17 here
+        return 1.0 - th2 / 6.0, 0.5 - th2 / 24.0
+    return math.sin(th) / th, (1.0 - math.cos(th)) / th2
+
+
 def so3_exp(w: np.ndarray) -> np.ndarray:
     """Rotation matrix of a rotation vector (Rodrigues), in scalar math (it runs every step)."""
     x, y, z = float(w[0]), float(w[1]), float(w[2])
     th2 = x * x + y * y + z * z
     if th2 < 1e-24:
         return np.array([[1.0, -z, y], [z, 1.0, -x], [-y, x, 1.0]])
-    th = math.sqrt(th2)
-    if th < 1e-4:  # series, accurate to 1e-17 here
-        a = 1.0 - th2 / 6.0
-        b = 0.5 - th2 / 24.0
-    else:
-        a = math.sin(th) / th
-        b = (1.0 - math.cos(th)) / th2
+    a, b = rodrigues_ab(th2)
     return np.array(
         [
             [1.0 - b * (y * y + z * z), b * x * y - a * z, b * x * z + a * y],

@@ -36,8 +36,13 @@ N_SIGNALS = len(SIGNALS)
 def signals(obs: Observation, T_world_h: np.ndarray) -> np.ndarray:
     """The twelve signals of one step (see the module docstring); ``T_world_h`` is the
     *nominal* hole frame (what the cell knows)."""
-    T = inv_T(np.asarray(T_world_h, dtype=float)) @ obs.T_world_pbar
-    out = np.empty(N_SIGNALS)
+    return signals_in(obs, inv_T(np.asarray(T_world_h, dtype=float)), np.empty(N_SIGNALS))
+
+
+def signals_in(obs: Observation, T_h_world: np.ndarray, out: np.ndarray) -> np.ndarray:
+    """:func:`signals` with the nominal hole frame's inverse given, written into ``out`` (the
+    in-loop monitor keeps both)."""
+    T = T_h_world @ obs.T_world_pbar
     out[:6] = obs.wrench_pbar
     out[6:9] = T[:3, 3] * 1e3
     out[9:] = np.degrees(so3_log(T[:3, :3]))

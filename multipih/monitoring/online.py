@@ -22,7 +22,6 @@ reads the observation.
 
 from __future__ import annotations
 
-import math
 import os
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -31,8 +30,8 @@ import numpy as np
 
 from multipih._validate import check_positive
 from multipih.exceptions import ConfigError
-from multipih.geometry.transforms import inv_T, so3_log
-from multipih.monitoring.features import N_SIGNALS
+from multipih.geometry.transforms import inv_T
+from multipih.monitoring.features import N_SIGNALS, signals_in
 from multipih.monitoring.gmm import GMMMonitor
 from multipih.monitoring.labels import STATE_NAMES, ContactState
 from multipih.sim.types import Observation
@@ -139,12 +138,7 @@ class OnlineMonitor:
 
     def signals(self, obs: Observation) -> np.ndarray:
         """Seed 000's twelve signals of ``obs`` (as :func:`multipih.monitoring.signals`)."""
-        T = self._T_h_world @ obs.T_world_pbar
-        x = self._x
-        x[:6] = obs.wrench_pbar
-        x[6:9] = T[:3, 3] * 1e3
-        x[9:] = so3_log(T[:3, :3]) * (180.0 / math.pi)
-        return x
+        return signals_in(obs, self._T_h_world, self._x)
 
     def update(self, obs: Observation) -> MonitorReading:
         """Read one observation; the state after it."""

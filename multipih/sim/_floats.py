@@ -12,7 +12,7 @@ import math
 
 import numpy as np
 
-from multipih.geometry.transforms import so3_log
+from multipih.geometry.transforms import rodrigues_ab, so3_log
 
 
 def quat_from_matrix_f(R: np.ndarray) -> np.ndarray:
@@ -58,13 +58,7 @@ def increment_T(delta: np.ndarray) -> np.ndarray:
         return np.array(
             [[1.0, -z, y, dx], [z, 1.0, -x, dy], [-y, x, 1.0, dz], [0.0, 0.0, 0.0, 1.0]]
         )
-    th = math.sqrt(th2)
-    if th < 1e-4:  # series, as so3_exp
-        a = 1.0 - th2 / 6.0
-        b = 0.5 - th2 / 24.0
-    else:
-        a = math.sin(th) / th
-        b = (1.0 - math.cos(th)) / th2
+    a, b = rodrigues_ab(th2)  # so3_exp's coefficients
     return np.array(
         [
             [1.0 - b * (y * y + z * z), b * x * y - a * z, b * x * z + a * y, dx],
