@@ -21,6 +21,7 @@ from multipih.geometry.transforms import (
     so3_log,
 )
 from multipih.model import scene as sc
+from multipih.sim._floats import increment_T
 from multipih.sim.drives import Drive, UR5eDrive, WristDrive
 from multipih.sim.sensor import SensorConfig, SensorModel
 from multipih.sim.types import (
@@ -34,6 +35,7 @@ from multipih.sim.types import (
     PoseIncrement,
     PoseTarget,
     SimConfig,
+    StepTruth,
 )
 
 _WARNING_IDS = np.array(
@@ -47,11 +49,14 @@ _WARNING_IDS = np.array(
 )
 
 
-def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """3-vector cross product without np.cross's overhead (~15 µs a call)."""
-    return np.array(
-        [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
-    )
+_ROWS3 = np.arange(3)
+
+
+def _as_slice(idx: np.ndarray) -> slice | np.ndarray:
+    """A contiguous ascending index array as a slice (a cheaper view), else itself."""
+    if idx.size and np.array_equal(idx, np.arange(idx[0], idx[0] + idx.size)):
+        return slice(int(idx[0]), int(idx[0]) + int(idx.size))
+    return idx
 
 
 #: a tip centre this far below the top face must be in a hole (else it went through the plate)
@@ -114,6 +119,13 @@ class Sim:
         self._outcome = Outcome(OutcomeKind.ABORTED, 0.0, "not reset")
         self._full_depth_t_s: float | None = None
         self._deviation = InitialDeviation()
+        # per-state caches (the true wrench, the peg state): valid while _cache_id equals
+        # _state_id, which every reset and step advances — Sim is the only place that steps
+        # the physics, so nothing else changes the state they were computed from
+        self._state_id = 0
+        self._cache_id = -1
+        self._w_true_ft = np.zeros(6)
+        self._peg_cache: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
 
     # -- setup -----------------------------------------------------------------------------
 
@@ -141,6 +153,15 @@ class Sim:
         self._tadr = int(m.sensor_adr[ts])
         self._tool_mass = float(m.body_subtreemass[self._bid_tool])
         self._gravity = np.array(m.opt.gravity)
+        self._fg_world = self._tool_mass * self._gravity
+        self._fg_world_f = tuple(self._fg_world.tolist())
+        self._warn_number = self.data.warning.number  # a view into MjData
+        self._warn_ids = tuple(int(i) for i in _WARNING_IDS)
+        self._qsl = _as_slice(self._qadr)
+        self._asl = _as_slice(self._aadr)
+        self._cull_on = self.setup.sim.cull_ring_contacts
+        self._T_flange_pbar = self.info.T_flange_pbar  # a property that multiplies: once
+        self._dsl = _as_slice(self._dadr)
         self._peg_geoms = np.array(
             [
                 mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, f"peg{k}")
@@ -188,10 +209,23 @@ class Sim:
         self._box_t_hi = np.array(t_centre) + np.array(t_half)
         self._box_aff = m.geom_conaffinity[self._box_ids].copy()
         self._cull_every = 4  # control steps between culling tests
+        self._through_reach = self.peg_set.hole_radius_m + self.peg_set.chamfer_mm * 1e-3 + 5e-4
         self._roots_b = np.column_stack([self.peg_set.layout_m, np.zeros(self.peg_set.n_pegs)])
+        self._cull_lever = self.peg_set.peg_length_m + self.peg_set.peg_plate_radius_mm / 1000.0
+        shape = (self.peg_set.n_pegs, 2 * len(box_ids))
+        self._cull_buf = {
+            **{k: np.empty(shape) for k in ("pr", "pt", "hi", "lo")},
+            **{k: np.empty(shape, dtype=bool) for k in ("ok", "cond")},
+            "thr": np.empty(2 * len(box_ids)),
+        }
+        self._box_nt_hb = np.vstack([self._box_n_hb, self._box_t_hb])
+        self._reach: np.ndarray | None = None
+        self._obs_T_world_pbar: np.ndarray | None = None
+        self._obs_id = -1
         T_tool_pbar = self.info.T_tool_pbar
         self._R_pbar_ft = T_tool_pbar[:3, :3].T  # ft site frame == tool frame
         self._p_pbar_ft = -T_tool_pbar[:3, :3].T @ T_tool_pbar[:3, 3]
+        self._p_pbar_ft_f = tuple(self._p_pbar_ft.tolist())
 
     # -- public API ------------------------------------------------------------------------
 
@@ -265,6 +299,8 @@ class Sim:
         m.body_quat[self._bid_holes] = quat_from_matrix(T_world_hb[:3, :3])
         self._T_world_hb_true = T_world_hb
         self._T_world_h_true = T_world_h
+        self._R_hb_T = T_world_hb[:3, :3].T
+        self._T_h_world_true = inv_T(T_world_h)
         self._holes_world = self._holes_hb @ T_world_hb[:3, :3].T + T_world_hb[:3, 3]
         self._z_holes = T_world_hb[:3, 2].copy()
         # start pose of the robot
@@ -292,7 +328,11 @@ class Sim:
         self._warn0 = self._warning_count()
         self._T_cmd = T_start.copy()
         self._q_cmd = q.copy()
-        self.sensor.reset(self._rng, initial=self._true_wrench_ft())
+        self._state_id += 1
+        self._cache_id = self._state_id
+        self._w_true_ft = self._true_wrench_ft()
+        self._peg_cache = None
+        self.sensor.reset(self._rng, initial=self._w_true_ft)
         self._outcome = Outcome(OutcomeKind.RUNNING, 0.0)
         self._full_depth_t_s = None
         self._steps = 0
@@ -300,6 +340,7 @@ class Sim:
         self._cull_countdown = 0
         self._cull_interval = 1
         m.geom_conaffinity[self._box_ids] = self._box_aff
+        self._reach = None
         return self._observe()
 
     def step(self, command: Command | np.ndarray) -> Observation:
@@ -320,8 +361,8 @@ class Sim:
         self._T_cmd = T_new
         self._q_cmd = q
         m, d = self.model, self.data
-        d.ctrl[self._aadr] = q
-        if self.setup.sim.cull_ring_contacts:
+        d.ctrl[self._asl] = q
+        if self._cull_on:
             self._cull_countdown -= 1
             if self._cull_countdown <= 0:
                 self._cull()
@@ -329,8 +370,15 @@ class Sim:
         sensor = self.sensor
         for _ in range(self.n_substeps):
             mujoco.mj_step(m, d)
-            sensor.update(self._true_wrench_ft())
+            w_true = self._true_wrench_ft()
+            sensor.update(w_true)
         self._steps += 1
+        # the truth of this state, computed once and shared (ground_truth() and the recorder
+        # read it back): the last substep's true wrench; the peg state is filled in by _check
+        self._state_id += 1
+        self._cache_id = self._state_id
+        self._w_true_ft = w_true
+        self._peg_cache = None
         obs = self._observe()
         self._check(obs)
         return obs
@@ -369,29 +417,32 @@ class Sim:
                 or not math.isfinite(float(delta.sum()))
             ):
                 delta = PoseIncrement(command).delta_pbar  # validates, with the full message
-        dp = math.sqrt(delta[0] ** 2 + delta[1] ** 2 + delta[2] ** 2)
-        dr = math.sqrt(delta[3] ** 2 + delta[4] ** 2 + delta[5] ** 2)
+        x, y, z, a, b, c = delta.tolist()
+        dp = math.sqrt(x * x + y * y + z * z)
+        dr = math.sqrt(a * a + b * b + c * c)
         if dp > cfg.max_step_m or dr > cfg.max_step_rad:
             raise CommandError(
                 f"PoseIncrement: expected |Δp| <= {cfg.max_step_m} m and "
                 f"|Δr| <= {cfg.max_step_rad} "
                 f"rad per period, got {dp:.6f} m and {dr:.6f} rad"
             )
-        inc = np.empty((4, 4))
-        inc[:3, :3] = so3_exp(delta[3:])
-        inc[:3, 3] = delta[:3]
-        inc[3] = (0.0, 0.0, 0.0, 1.0)
-        return self._T_cmd @ inc
+        return self._T_cmd @ increment_T(delta)
 
     def _cull(self) -> None:
-        """Switch off ring boxes that no peg can reach during the coming control period."""
+        """Switch off ring boxes that no peg can reach during the coming control period.
+
+        The same numbers as the first version (tests/test_sim_equivalence.py), with
+        preallocated (pegs x boxes) buffers, the flange pose of the last observation (the
+        state it was computed from) and no box test at all when every peg is above the
+        plate."""
         d = self.data
         R = d.xmat[self._bid_plate].reshape(3, 3)
         p = d.xpos[self._bid_plate]
         Thb = self._T_world_hb_true
+        R_hb_T = self._R_hb_T
         # pegs' end centres in the hole-plate frame
-        R_hb = Thb[:3, :3].T @ R
-        p_hb = Thb[:3, :3].T @ (p - Thb[:3, 3])
+        R_hb = R_hb_T @ R
+        p_hb = R_hb_T @ (p - Thb[:3, 3])
         ends = np.vstack([self._roots_b @ R_hb.T, self._tips_b @ R_hb.T]) + p_hb
         if self._prev_ends is None:
             travel = 0.0
@@ -402,113 +453,192 @@ class Sim:
         # how far the pegs may move before the next test: 4x their recent travel over the
         # interval, plus twice the gap between the command and the flange (the servo closes
         # it when a contact lets go) — the gap's translation counts only towards a box
-        T_world_pbar = self._body_T(self._bid_flange) @ self.info.T_flange_pbar
+        if self._obs_T_world_pbar is not None and self._obs_id == self._state_id:
+            T_world_pbar = self._obs_T_world_pbar
+        else:
+            T_world_pbar = self._body_T(self._bid_flange) @ self._T_flange_pbar
         gap_T = inv_T(T_world_pbar) @ self._T_cmd
-        gap_hb = Thb[:3, :3].T @ (T_world_pbar[:3, :3] @ gap_T[:3, 3])
-        lever = self.peg_set.peg_length_m + self.peg_set.peg_plate_radius_mm / 1000.0
-        rot_gap = lever * float(np.linalg.norm(so3_log(gap_T[:3, :3])))
+        gap_hb = R_hb_T @ (T_world_pbar[:3, :3] @ gap_T[:3, 3])
+        w = so3_log(gap_T[:3, :3])
+        w0, w1, w2 = float(w[0]), float(w[1]), float(w[2])
+        rot_gap = self._cull_lever * math.sqrt(w0 * w0 + w1 * w1 + w2 * w2)  # = np.linalg.norm
         base = 4.0 * travel * self._cull_every + 2.0 * rot_gap + 1e-5
-        margin_near = base + 2.0 * np.maximum(self._box_n_hb @ gap_hb, 0.0)
-        margin = base + 2.0 * float(np.linalg.norm(gap_hb))
+        g0, g1, g2 = float(gap_hb[0]), float(gap_hb[1]), float(gap_hb[2])
+        margin = base + 2.0 * math.sqrt(g0 * g0 + g1 * g1 + g2 * g2)
         n = self.peg_set.n_pegs
         roots, tips = ends[:n], ends[n:]
         # boxes lie below the top face (z <= 0): clip each axis segment at z_c, the highest a
         # point of the axis can be while its rim still reaches z = margin
         axis = roots - tips
-        length = self.peg_set.peg_length_m
-        tilt_xy = np.sqrt(axis[:, 0] ** 2 + axis[:, 1] ** 2) / length
+        tilt_xy = np.sqrt(axis[:, 0] ** 2 + axis[:, 1] ** 2) / self.peg_set.peg_length_m
         z_c = margin + self.peg_set.peg_radius_m * tilt_xy
         above_tip = tips[:, 2] > z_c
+        if above_tip.all():  # no peg reaches below the top face: no box is reachable
+            self._set_reach(None)
+            return
+        margin_near = base + 2.0 * np.maximum(self._box_n_hb @ gap_hb, 0.0)
         dz = np.where(np.abs(axis[:, 2]) > 1e-12, axis[:, 2], 1e-12)
         frac = np.clip((z_c - tips[:, 2]) / dz, 0.0, 1.0)
         roots = np.where((roots[:, 2] > z_c)[:, None], tips + frac[:, None] * axis, roots)
-        proj_r = roots @ self._box_n_hb.T  # (n, B)
-        proj_t = tips @ self._box_n_hb.T
+        b = self._cull_buf
+        pr, pt, hi, lo, ok, cond = b["pr"], b["pt"], b["hi"], b["lo"], b["ok"], b["cond"]
         r = self.peg_set.peg_radius_m
-        sup = np.maximum(proj_r, proj_t) + r
-        inf = np.minimum(proj_r, proj_t) - r
+        nb = len(self._box_ids)
         # a box lies between its inner-face plane and a plane beyond its far side, and within
-        # its tangential half-width: three separating axes
-        tan_r = roots @ self._box_t_hb.T
-        tan_t = tips @ self._box_t_hb.T
-        reach_k = (
-            (sup >= self._box_o - margin_near)
-            & (inf <= self._box_o_far + margin)
-            & (np.maximum(tan_r, tan_t) + r >= self._box_t_lo - margin)
-            & (np.minimum(tan_r, tan_t) - r <= self._box_t_hi + margin)
-        )
-        reach_k[above_tip] = False
-        reach = reach_k.any(axis=0)
+        # its tangential half-width: three separating axes. Normal (first nb columns) and
+        # tangent projections in one product each (the same numbers as two: checked in
+        # tests/test_sim_equivalence.py)
+        np.matmul(roots, self._box_nt_hb.T, out=pr)  # (n, 2B)
+        np.matmul(tips, self._box_nt_hb.T, out=pt)
+        np.maximum(pr, pt, out=hi)
+        hi += r
+        np.minimum(pr, pt, out=lo)
+        lo -= r
+        thr = b["thr"]
+        np.subtract(self._box_o, margin_near, out=thr[:nb])  # sup >= o − margin_near
+        np.subtract(self._box_t_lo, margin, out=thr[nb:])  # and within the tangential span
+        np.greater_equal(hi, thr, out=ok)
+        np.add(self._box_o_far, margin, out=thr[:nb])  # inf <= o_far + margin
+        np.add(self._box_t_hi, margin, out=thr[nb:])
+        np.less_equal(lo, thr, out=cond)
+        ok &= cond
+        ok = ok[:, :nb] & ok[:, nb:]
+        ok[above_tip] = False
+        self._set_reach(np.asarray(ok.any(axis=0)))
+
+    def _set_reach(self, reach: np.ndarray | None) -> None:
+        """Ring boxes' collision on where ``reach`` (None: none), writing the model only when
+        it changes."""
+        prev = self._reach
+        if reach is None:
+            if prev is not None and not prev.any():
+                return
+            reach = np.zeros(len(self._box_ids), dtype=bool)
+        elif prev is not None and np.array_equal(prev, reach):
+            return
+        self._reach = reach
         self.model.geom_conaffinity[self._box_ids] = np.where(reach, self._box_aff, 0)
 
     def _true_wrench_ft(self) -> np.ndarray:
-        """The tared wrench the environment exerts on the tool (sensor frame, about its origin)."""
+        """The tared wrench the environment exerts on the tool (sensor frame, about its origin).
+
+        In float arithmetic: −f_raw − Rᵀ·(m g) and −t_raw − Rᵀ·(r × m g), with Rᵀ·v summed in
+        numpy's order for a transposed 3x3 (row by row, left to right), so the numbers are
+        those of ``R.T @ v`` (checked in tests/test_sim_equivalence.py)."""
         d = self.data
-        raw_f = d.sensordata[self._fadr : self._fadr + 3]
-        raw_t = d.sensordata[self._tadr : self._tadr + 3]
-        R = d.site_xmat[self._sid_ft].reshape(3, 3)
-        fg_world = self._tool_mass * self._gravity
-        r = d.subtree_com[self._bid_tool] - d.site_xpos[self._sid_ft]
-        tg_world = _cross(r, fg_world)
-        out = np.empty(6)
-        out[:3] = -raw_f - R.T @ fg_world
-        out[3:] = -raw_t - R.T @ tg_world
-        return out
+        fa, ta = self._fadr, self._tadr
+        f0, f1, f2 = d.sensordata[fa : fa + 3].tolist()
+        t0, t1, t2 = d.sensordata[ta : ta + 3].tolist()
+        r00, r01, r02, r10, r11, r12, r20, r21, r22 = d.site_xmat[self._sid_ft].tolist()
+        c0, c1, c2 = d.subtree_com[self._bid_tool].tolist()
+        s0, s1, s2 = d.site_xpos[self._sid_ft].tolist()
+        g0, g1, g2 = self._fg_world_f
+        x, y, z = c0 - s0, c1 - s1, c2 - s2
+        # tg = r × g
+        h0, h1, h2 = y * g2 - z * g1, z * g0 - x * g2, x * g1 - y * g0
+        return np.array(
+            [
+                -f0 - (r00 * g0 + r10 * g1 + r20 * g2),
+                -f1 - (r01 * g0 + r11 * g1 + r21 * g2),
+                -f2 - (r02 * g0 + r12 * g1 + r22 * g2),
+                -t0 - (r00 * h0 + r10 * h1 + r20 * h2),
+                -t1 - (r01 * h0 + r11 * h1 + r21 * h2),
+                -t2 - (r02 * h0 + r12 * h1 + r22 * h2),
+            ]
+        )
 
     def _to_pbar(self, w_ft: np.ndarray) -> np.ndarray:
-        f = self._R_pbar_ft @ w_ft[:3]
-        t = self._R_pbar_ft @ w_ft[3:] + _cross(self._p_pbar_ft, f)
-        return np.concatenate([f, t])
+        """A sensor-frame wrench in {p̄} about O_p̄: f = R f_ft, t = R t_ft + p × f (the
+        products by numpy, the cross product and the sum in floats: elementwise, the same
+        numbers)."""
+        R = self._R_pbar_ft
+        f0, f1, f2 = (R @ w_ft[:3]).tolist()
+        t0, t1, t2 = (R @ w_ft[3:]).tolist()
+        p0, p1, p2 = self._p_pbar_ft_f
+        return np.array(
+            [
+                f0,
+                f1,
+                f2,
+                t0 + (p1 * f2 - p2 * f1),
+                t1 + (p2 * f0 - p0 * f2),
+                t2 + (p0 * f1 - p1 * f0),
+            ]
+        )
 
     def _body_T(self, bid: int) -> np.ndarray:
         """A body's world pose from MuJoCo's kinematics, 4x4 (a new array)."""
-        T = np.eye(4)
-        T[:3, :3] = self.data.xmat[bid].reshape(3, 3)
-        T[:3, 3] = self.data.xpos[bid]
-        return T
+        r00, r01, r02, r10, r11, r12, r20, r21, r22 = self.data.xmat[bid].tolist()
+        x, y, z = self.data.xpos[bid].tolist()
+        return np.array(
+            [[r00, r01, r02, x], [r10, r11, r12, y], [r20, r21, r22, z], [0.0, 0.0, 0.0, 1.0]]
+        )
 
     def _observe(self) -> Observation:
         d = self.data
         T_flange = self._body_T(self._bid_flange)
+        T_world_pbar = T_flange @ self._T_flange_pbar
+        # kept for the next step's culling (the same state until then); a copy, the
+        # observation's own arrays belong to the caller
+        self._obs_T_world_pbar = T_world_pbar.copy()
+        self._obs_id = self._state_id
         return Observation(
             t_s=float(d.time),
-            wrench_pbar=self._to_pbar(self.sensor.reading),
+            wrench_pbar=self._to_pbar(self.sensor.held),
             T_world_flange=T_flange,
-            T_world_pbar=T_flange @ self.info.T_flange_pbar,
-            q=d.qpos[self._qadr].copy(),
-            qd=d.qvel[self._dadr].copy(),
+            T_world_pbar=T_world_pbar,
+            q=d.qpos[self._qsl].copy(),
+            qd=d.qvel[self._dsl].copy(),
         )
 
     def _warning_count(self) -> int:
-        return int(self.data.warning.number[_WARNING_IDS].sum())
+        n = self._warn_number
+        return sum(int(n[i]) for i in self._warn_ids)
 
-    def _peg_state(self) -> tuple[np.ndarray, np.ndarray]:
+    def _peg_tips(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Tip centres (world), their offsets to the holes' top centres, and the depths —
+        computed once per state (cached until the next reset or step)."""
+        if self._peg_cache is not None and self._cache_id == self._state_id:
+            return self._peg_cache
         d = self.data
         R = d.xmat[self._bid_plate].reshape(3, 3)
         tips = self._tips_b @ R.T + d.xpos[self._bid_plate]
         rel = self._holes_world - tips
         depth = rel @ self._z_holes
+        self._peg_cache = (tips, rel, depth)
+        return self._peg_cache
+
+    def _peg_state(self) -> tuple[np.ndarray, np.ndarray]:
+        """Per peg: depth below its hole's top face and distance from its axis (new arrays)."""
+        _, rel, depth = self._peg_tips()
         lateral = np.linalg.norm(rel - np.outer(depth, self._z_holes), axis=1)
-        return depth, lateral
+        return depth.copy(), lateral
 
     def _through_the_top_face(self, depth: np.ndarray) -> int | None:
         """The first peg whose tip centre is below the top face while no hole is under it
         (farther than R + chamfer + 0.5 mm from every hole's axis), else ``None``."""
-        d = self.data
-        R = d.xmat[self._bid_plate].reshape(3, 3)
-        tips = self._tips_b @ R.T + d.xpos[self._bid_plate]
+        tips, rel_own, _ = self._peg_tips()
+        reach = self._through_reach
+        deep = depth > _THROUGH_DEPTH_M
+        # a peg within reach of its own hole's axis is above a hole: only the others need the
+        # distance to every hole (with a margin far above rounding, so the decision is the
+        # full test's)
+        lat_own = rel_own - np.outer(depth, self._z_holes)
+        own_ok = (lat_own * lat_own).sum(axis=1) < (reach - 1e-9) ** 2
+        if not (deep & ~own_ok).any():
+            return None
         rel = self._holes_world[None, :, :] - tips[:, None, :]
         along = rel @ self._z_holes
         lateral = np.linalg.norm(rel - along[..., None] * self._z_holes, axis=2).min(axis=1)
-        reach = self.peg_set.hole_radius_m + self.peg_set.chamfer_mm * 1e-3 + 5e-4
-        bad = np.flatnonzero((depth > _THROUGH_DEPTH_M) & (lateral > reach))
+        bad = np.flatnonzero(deep & (lateral > reach))
         return int(bad[0]) if bad.size else None
 
     def _max_penetration(self) -> float:
         d = self.data
-        if d.ncon == 0:
+        n = d.ncon
+        if n == 0:
             return 0.0
-        return float(max(0.0, -np.min(d.contact.dist[: d.ncon])))
+        return max(0.0, -float(d.contact.dist[:n].min()))
 
     def _check(self, obs: Observation) -> None:
         cfg = self.setup.sim
@@ -525,22 +655,22 @@ class Sim:
                 f"penetration {pen * 1e6:.1f} µm > {cfg.penetration_limit_m * 1e6:.1f} µm",
             )
             return
-        w = obs.wrench_pbar
-        if not math.isfinite(float(w.sum())):
+        w0, w1, w2, w3, w4, w5 = obs.wrench_pbar.tolist()
+        if not math.isfinite(w0 + w1 + w2 + w3 + w4 + w5):
             self._outcome = Outcome(
                 OutcomeKind.SENSOR_FAULT, t, "non-finite F/T reading (dropout or fault)"
             )
             return
-        if self.sensor.saturated(self.sensor.reading):
+        if self.sensor.saturated_now():
             self._outcome = Outcome(OutcomeKind.SENSOR_FAULT, t, "F/T reading saturated")
             return
-        fn = math.sqrt(float(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]))
+        fn = math.sqrt(w0 * w0 + w1 * w1 + w2 * w2)
         if fn > cfg.force_limit_n:
             self._outcome = Outcome(
                 OutcomeKind.FORCE_LIMIT, t, f"|f| = {fn:.1f} N > {cfg.force_limit_n:.1f} N"
             )
             return
-        depth, _ = self._peg_state()
+        _, _, depth = self._peg_tips()
         if float(depth.max()) > _THROUGH_DEPTH_M:
             k = self._through_the_top_face(depth)
             if k is not None:
@@ -570,23 +700,57 @@ class Sim:
         the next two its friction along the contact frame's tangents); ground truth for
         recording and scoring only.
         """
+        pos, force = self._contact_arrays()
+        return pos.copy(), force
+
+    def _contact_arrays(self) -> tuple[np.ndarray, np.ndarray]:
+        """``contact_arrays`` with the positions as a view into MjData."""
         d = self.data
         n = d.ncon
         if n == 0:
             return np.zeros((0, 3)), np.zeros((0, 3))
         con = d.contact
         adr = con.efc_address[:n]
-        valid = adr >= 0
         frame = con.frame[:n].reshape(n, 3, 3)
-        f = np.zeros((n, 3))
         dim = con.dim[:n]
-        a = adr[valid]
-        f[valid, 0] = d.efc_force[a]
-        has_t = valid & (dim >= 3)
-        f[has_t, 1] = d.efc_force[adr[has_t] + 1]
-        f[has_t, 2] = d.efc_force[adr[has_t] + 2]
+        if adr.min() >= 0 and dim.min() >= 3:  # every contact active, with friction
+            f = d.efc_force[adr[:, None] + _ROWS3]
+        else:
+            valid = adr >= 0
+            f = np.zeros((n, 3))
+            f[valid, 0] = d.efc_force[adr[valid]]
+            has_t = valid & (dim >= 3)
+            f[has_t, 1] = d.efc_force[adr[has_t] + 1]
+            f[has_t, 2] = d.efc_force[adr[has_t] + 2]
         force_world = np.einsum("ki,kij->kj", f, frame)
-        return con.pos[:n].copy(), force_world
+        return con.pos[:n], force_world
+
+    def largest_contacts(self, k: int, pos_out: np.ndarray, force_out: np.ndarray) -> int:
+        """The number of contacts; the ``k`` largest (by force magnitude, in the order of
+        ``np.argsort`` on −|f|) written into ``pos_out`` and ``force_out`` ((k, 3) each:
+        positions and forces on geom2, world; rows past the count are left as they are). For
+        recording; ground truth."""
+        n = self.data.ncon
+        if n:
+            p, f = self._contact_arrays()
+            order = np.argsort(-np.linalg.norm(f, axis=1))[:k]
+            m = len(order)
+            pos_out[:m] = p[order]
+            force_out[:m] = f[order]
+        return int(n)
+
+    def step_truth(self) -> StepTruth:
+        """The truth an episode recorder takes every step (depths, T_h_p, true wrench): the
+        same numbers as :meth:`ground_truth`, from what the step already computed."""
+        _, _, depth = self._peg_tips()
+        w_ft = self._w_true_ft if self._cache_id == self._state_id else self._true_wrench_ft()
+        T_world_p = self._body_T(self._bid_plate) @ self.info.T_b_p
+        return StepTruth(
+            float(self.data.time),
+            depth.copy(),
+            self._T_h_world_true @ T_world_p,
+            self._to_pbar(w_ft),
+        )
 
     def ground_truth(self, with_contacts: bool = False) -> GroundTruth:
         """The simulator's truth now. For scoring and scripted demonstrators only."""
@@ -594,6 +758,7 @@ class Sim:
         T_world_p = self._body_T(self._bid_plate) @ self.info.T_b_p
         T_world_h = self._T_world_h_true
         depth, lateral = self._peg_state()
+        w_ft = self._w_true_ft if self._cache_id == self._state_id else self._true_wrench_ft()
         contacts: list[Contact] = []
         if with_contacts:
             f6 = np.zeros(6)
@@ -616,10 +781,10 @@ class Sim:
             deviation=self._deviation,
             T_world_p=T_world_p,
             T_world_h=T_world_h.copy(),
-            T_h_p=inv_T(T_world_h) @ T_world_p,
+            T_h_p=self._T_h_world_true @ T_world_p,
             peg_depth_m=depth,
             peg_lateral_m=lateral,
             max_penetration_m=self._max_penetration(),
-            wrench_true_pbar=self._to_pbar(self._true_wrench_ft()),
+            wrench_true_pbar=self._to_pbar(w_ft),
             contacts=tuple(contacts),
         )
