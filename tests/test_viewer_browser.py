@@ -278,13 +278,14 @@ def test_the_stage_bands_are_on_the_strip_the_plots_and_the_slider(
               const cv = document.querySelector('.multipih-story-root canvas');
               const d = window.devicePixelRatio || 1;
               return Array.from(cv.getContext('2d').getImageData(Math.round(x * d),
-                Math.round(24 * d), 1, 1).data).slice(0, 3);
+                Math.round(24 * d), 1, 1).data);
             }""",
             [x],
         )
         want = np.array([int(sp.color[i : i + 2], 16) for i in (1, 3, 5)])
-        blended = 0.55 * want + 0.45 * 255  # drawn at alpha 0.55 on white
-        assert np.abs(np.array(rgb) - blended).max() < 25, (sp.name, rgb, blended)
+        # the canvas has no background: the band's own colour, at alpha 0.55
+        assert np.abs(np.array(rgb[:3]) - want).max() < 25, (sp.name, rgb, want)
+        assert abs(rgb[3] - 0.55 * 255) < 25, (sp.name, rgb)
     # and behind the frame slider's track
     page.wait_for_function(
         "Array.from(document.querySelectorAll('.mantine-Slider-track'))"
@@ -358,7 +359,7 @@ def test_the_plate_at_the_estimate_appears_after_it(viewer: Any, browser: Browse
     viewer.set_playing(False)
     viewer.slider.value = 50  # before the θ estimate (frame 100)
     _wait_story(page, "s.k == 50")
-    assert viewer.nodes.ghost is None
+    assert viewer.nodes.ghost is None or not viewer.nodes.ghost.visible
     page.locator(".multipih-readout", has_text="no estimate yet").wait_for(timeout=90_000)
     viewer.slider.value = 130  # in stage 3, after it
     _wait_story(page, "s.k == 130")

@@ -203,7 +203,7 @@ class EpisodeViewer:
             )
             self.show_contacts: Any = gui.add_checkbox("Contact forces (blue)", initial_value=True)
             self.force_scale: Any = gui.add_slider(
-                "Wrench arrows [mm/√N]", min=1.0, max=30.0, step=0.5, initial_value=8.0
+                "Wrench arrows [mm/√N]", min=1.0, max=30.0, step=0.5, initial_value=10.0
             )
             self.contact_scale: Any = gui.add_slider(
                 "Contact arrows [mm/√N]", min=0.5, max=10.0, step=0.5, initial_value=3.0
@@ -394,10 +394,6 @@ class EpisodeViewer:
             self._events = tl.event_indices(ep.meta, ep["t_s"])
             n = ep.n_steps
             self.slider.max = max(n - 1, 1)
-            self.slider.marks = (
-                tuple((sp.k0, sp.short.split(" ")[0]) for sp in story.spans if sp.k1 - sp.k0 > 1)
-                or None
-            )
             self.slider.disabled = n < 2
             self.summary.content = tl.summary_markdown(ep.meta, n)
             self._set_story_panel(story)
@@ -406,20 +402,6 @@ class EpisodeViewer:
                 self.slider.value = 0  # calls show_frame(0)
             else:
                 self.show_frame(0)
-
-    def _set_slider_marks(self, story: EpisodeStory) -> None:
-        """Each stage's start as a labelled mark under the frame slider (S1, S2, …)."""
-        from viser._messages import GuiSliderMark  # marks are creation-only in viser 1.1.1's API
-
-        marks = [
-            GuiSliderMark(value=float(sp.k0), label=sp.short.split(" ")[0])
-            for sp in story.spans
-            if sp.k1 - sp.k0 > 1
-        ]
-        n = max(self.episode.n_steps - 1, 1)
-        if not marks or marks[-1].value < n:
-            marks.append(GuiSliderMark(value=float(n), label=str(n)))
-        self.slider._marks = tuple(marks)
 
     def _set_story_panel(self, story: EpisodeStory) -> None:
         payload = dict(story.payload, slider=self.slider._impl.uuid)

@@ -319,6 +319,9 @@ SOURCE = r"""
     if (bar) bar.style.opacity = "0.35";
   }
 
+  // the number box beside a Mantine slider (the slider itself holds a hidden <input>)
+  var NUMBER_BOX = "input:not([type=hidden])";
+
   // type a value into a React-controlled <input> as a person would
   function typeInto(input, value) {
     var set = Object.getOwnPropertyDescriptor(HTMLInputElement.prototype, "value").set;
@@ -345,7 +348,7 @@ SOURCE = r"""
       live = render(c, P, function (t) {
         var i = nearest(P.t, t);
         var root = document.getElementById(P.slider);
-        var box = root && root.parentElement && root.parentElement.querySelector("input");
+        var box = root && root.parentElement && root.parentElement.querySelector(NUMBER_BOX);
         if (box) typeInto(box, String(P.k[i]));
       });
     }
@@ -369,7 +372,7 @@ SOURCE = r"""
     for (var i = 0; i < th.length; i++) {
       var root = th[i].closest(".mantine-Slider-root");
       var bar = root && root.parentElement;
-      if (bar && bar.querySelector("input")) return { thumb: th[i], root: root, bar: bar };
+      if (bar && bar.querySelector(NUMBER_BOX)) return { thumb: th[i], root: root, bar: bar };
     }
     return null;
   }
@@ -382,7 +385,7 @@ SOURCE = r"""
       panel.id = "multipih-story-panel";
       var head = el("div", "", panel);
       head.innerHTML = cfg.title;
-      var ro = el("div", "ms-readout multipih-readout", panel);
+      var ro = el("div", "ms-readout", panel);  // holds each frame's .multipih-readout
       ro.dataset.k = "-1";
       var body = el("div", "multipih-story-root", panel);
       exp = null;
@@ -396,7 +399,7 @@ SOURCE = r"""
         if (!pb) return;
         // the recorded frame nearest to t, and its time on the play bar
         var i = nearest(cfg.frame_t, t);
-        var box = pb.bar.querySelector("input");
+        var box = pb.bar.querySelector(NUMBER_BOX);
         if (box) typeInto(box, (i * cfg.frame_dt + 1e-4).toFixed(4));
       });
     }
