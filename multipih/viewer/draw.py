@@ -7,6 +7,7 @@ two arrow sets: the cost per frame does not grow with the number of ring boxes.
 
 from __future__ import annotations
 
+import math
 import threading
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
@@ -20,6 +21,7 @@ from multipih.viewer.scene import (
     FREE,
     HOLE_PLATE,
     IN_HOLE,
+    PBAR_SITE,
     PEG_PLATE,
     SEATED,
     TOUCHING,
@@ -48,11 +50,16 @@ PEG_STATE_RGB: dict[int, tuple[int, int, int] | None] = {
     SEATED: (40, 185, 70),
 }
 # arrow lengths grow with the square root of the magnitude, so 0.5 N and 50 N both read
-FORCE_SCALE_M_PER_SQRT_N = 0.008  # 1 N: 8 mm, 25 N: 40 mm
-MOMENT_SCALE_M_PER_SQRT_NM = 0.04  # 0.1 N·m: 13 mm, 1 N·m: 40 mm
+FORCE_SCALE_M_PER_SQRT_N = 0.010  # 1 N: 10 mm, 25 N: 50 mm
+MOMENT_SCALE_M_PER_SQRT_NM = 0.05  # 0.1 N·m: 16 mm, 1 N·m: 50 mm
 CONTACT_SCALE_M_PER_SQRT_N = 0.003  # 1 N: 3 mm, 25 N: 15 mm
 CONTACT_MAX_M = 0.02  # no contact arrow longer than 20 mm
 WRENCH_MIN_N = 0.05  # below this the wrench arrow is hidden [N]
+WRENCH_MIN_M = 0.004  # a shown force or moment arrow is at least this long [m]
+#: the wrench is drawn beside the peg plate, towards the front camera: its arrows start this far
+#: beyond the plate's rim (inside the plate, viser's arrows would be hidden: they are depth-tested)
+WRENCH_CLEARANCE_M = 0.012
+LEVER_RGB = (90, 90, 90)
 
 
 def arrow_length_m(magnitude: np.ndarray | float, scale_per_sqrt: float) -> np.ndarray:
@@ -60,13 +67,15 @@ def arrow_length_m(magnitude: np.ndarray | float, scale_per_sqrt: float) -> np.n
     return scale_per_sqrt * np.sqrt(np.abs(np.asarray(magnitude, dtype=float)))
 
 
-def scaled_arrow(vec: np.ndarray, scale_per_sqrt: float, max_m: float = np.inf) -> np.ndarray:
-    """``vec`` (k, 3) rescaled to :func:`arrow_length_m` of its norm (capped at ``max_m``)."""
+def scaled_arrow(
+    vec: np.ndarray, scale_per_sqrt: float, max_m: float = np.inf, min_m: float = 0.0
+) -> np.ndarray:
+    """``vec`` (k, 3) rescaled to :func:`arrow_length_m` of its norm, within
+    ``[min_m, max_m]`` (a zero vector stays zero)."""
     v = np.asarray(vec, dtype=float)
-    n = np.linalg.norm(v, axis=-1, keepdims=True)
-    length = np.minimum(arrow_length_m(n, scale_per_sqrt), max_m)
-    with np.errstate(invalid="ignore", divide="ignore"):
-        return np.where(n > 0, v / np.where(n > 0, n, 1.0) * length, 0.0)
+    n = np.sqrt(np.sum(v * v, axis=-1, keepdims=True))
+    length = np.clip(scale_per_sqrt * np.sqrt(n), min_m, max_m)
+    return v * np.where(n > 0, length / np.where(n > 0, n, 1.0), 0.0)
 
 
 @dataclass
@@ -115,6 +124,21 @@ def episode_frame(ep: Episode, k: int, ghost_from_s: float = np.inf) -> FrameSta
         peg_depth_m=ep["gt_depth_m"][k],
         ghost=bool(ep["t_s"][k] >= ghost_from_s),
     )
+
+
+def _scaled3(v: tuple[float, float, float], scale: float, min_m: float) -> tuple[float, ...]:
+    """:func:`scaled_arrow` of one vector, in floats (a frame's wrench: no numpy overhead)."""
+    n = math.hypot(*v)
+    if n == 0.0:
+        return (0.0, 0.0, 0.0)
+    k = max(scale * math.sqrt(n), min_m) / n
+    return (v[0] * k, v[1] * k, v[2] * k)
+
+
+def _quat_rotate_inv(q_wxyz: np.ndarray, v: np.ndarray) -> np.ndarray:
+    """``v`` rotated by the inverse of ``q_wxyz``."""
+    q = np.array([q_wxyz[0], -q_wxyz[1], -q_wxyz[2], -q_wxyz[3]], dtype=float)
+    return _quat_rotate(q / np.linalg.norm(q), np.asarray(v, dtype=float))
 
 
 def _quat_rotate(q_wxyz: np.ndarray, v: np.ndarray) -> np.ndarray:
@@ -187,12 +211,47 @@ class SceneNodes:
             if bm.peg >= 0:
                 self.peg_meshes[bm.peg] = i
         self._xray, self._hole_xray = xray, hole_xray
-        self.pbar = scene.add_frame(
-            f"{root}/pbar", axes_length=0.015, axes_radius=0.0006, origin_radius=0.001
+        # {p̄}: a child of the body that carries the site peg_nominal (fixed there, so a frame
+        # sets no pose for it), or, in a scene without that site, posed per frame from the state
+        site = model.site_in_body(PBAR_SITE)
+        if site is not None and model.body_names.index(site[0]) in self.bodies:
+            self._pbar_fixed = True
+            self.pbar = scene.add_frame(
+                f"{root}/{site[0]}/pbar",
+                position=site[1],
+                wxyz=site[2],
+                axes_length=0.015,
+                axes_radius=0.0006,
+                origin_radius=0.001,
+                visible=False,
+            )
+        else:
+            self._pbar_fixed = False
+            self.pbar = scene.add_frame(
+                f"{root}/pbar",
+                axes_length=0.015,
+                axes_radius=0.0006,
+                origin_radius=0.001,
+                visible=False,
+            )
+        self._pbar_visible = False
+        # the wrench in {p̄} (the reading's own frame: no rotation per frame): a grey lever from
+        # O_p̄ out to beside the plate, and the two arrows from its end (WRENCH_CLEARANCE_M)
+        self.wrench_offset = wrench_offset_m(model)  # world axes; into {p̄} at the first frame
+        self._offset_pbar: np.ndarray | None = None
+        self.wrench_frame = scene.add_frame(
+            f"{self.pbar.name}/wrench", show_axes=False, visible=False
+        )
+        self.lever = scene.add_line_segments(
+            f"{self.pbar.name}/wrench/lever",
+            points=np.zeros((1, 2, 3), dtype=np.float32),
+            colors=LEVER_RGB,
+            thickness=1.5,
+            thickness_units="screen",
         )
         zero = np.zeros((2, 2, 3), dtype=np.float32)
         self.wrench = scene.add_arrows(
-            f"{root}/wrench",
+            f"{self.pbar.name}/wrench/arrows",
             points=zero,
             colors=np.array([FORCE_RGB, MOMENT_RGB], dtype=np.uint8),
             shaft_radius=0.0015,
@@ -208,6 +267,7 @@ class SceneNodes:
             head_length=0.0025,
             visible=False,
         )
+        self._wrench_visible = False
         self.ghost: Any = None
         self._ghost_visible = False
         self._peg_state: dict[int, int] = {}
@@ -316,32 +376,47 @@ class SceneNodes:
             rgb = PEG_STATE_RGB.get(st)
             self.meshes[i].color = _rgb(self.model.meshes[i].rgba) if rgb is None else rgb
 
+    def _set_wrench_visible(self, visible: bool) -> None:
+        if visible != self._wrench_visible:
+            self.wrench_frame.visible = visible
+            self._wrench_visible = visible
+
+    def _set_pbar_visible(self, visible: bool) -> None:
+        if visible != self._pbar_visible:
+            self.pbar.visible = visible
+            self._pbar_visible = visible
+
     def _update_wrench(self, state: FrameState) -> None:
         if state.pos_world_pbar is None or state.quat_world_pbar is None:
-            self.pbar.visible = False
-            self.wrench.visible = False
+            self._set_pbar_visible(False)
             return
-        o = np.asarray(state.pos_world_pbar, dtype=float)
-        qw = np.asarray(state.quat_world_pbar, dtype=float)
-        self.pbar.position = o
-        self.pbar.wxyz = qw
-        self.pbar.visible = True
-        if (
-            state.wrench_pbar is None
-            or not self.show_wrench
-            or not np.all(np.isfinite(state.wrench_pbar))
-        ):
-            self.wrench.visible = False
+        if not self._pbar_fixed:
+            self.pbar.position = np.asarray(state.pos_world_pbar, dtype=float)
+            self.pbar.wxyz = np.asarray(state.quat_world_pbar, dtype=float)
+        self._set_pbar_visible(True)
+        w = state.wrench_pbar
+        if w is None or not self.show_wrench or not np.all(np.isfinite(w)):
+            self._set_wrench_visible(False)
             return
-        w = np.asarray(state.wrench_pbar, dtype=float)
-        fn = float(np.linalg.norm(w[:3]))
-        f_world = scaled_arrow(_quat_rotate(qw, w[:3]), self.force_scale)
-        m_world = scaled_arrow(_quat_rotate(qw, w[3:]), self.moment_scale)
-        if fn < WRENCH_MIN_N:
-            f_world = np.zeros(3)
-        pts = np.array([[o, o + f_world], [o, o + m_world]], dtype=np.float32)
-        self.wrench.points = pts
-        self.wrench.visible = True
+        a = self._offset_pbar
+        if a is None:  # the lever's world direction, in {p̄} as it is at the first frame
+            a = _quat_rotate_inv(np.asarray(state.quat_world_pbar, float), self.wrench_offset)
+            self._offset_pbar = a
+            self.lever.points = np.array([[np.zeros(3), a]], dtype=np.float32)
+        wf = float(w[0]), float(w[1]), float(w[2])
+        if math.hypot(*wf) < WRENCH_MIN_N:
+            f = (0.0, 0.0, 0.0)
+        else:
+            f = _scaled3(wf, self.force_scale, WRENCH_MIN_M)
+        m = _scaled3((float(w[3]), float(w[4]), float(w[5])), self.moment_scale, WRENCH_MIN_M)
+        self.wrench.points = np.array(
+            [
+                [a, (a[0] + f[0], a[1] + f[1], a[2] + f[2])],
+                [a, (a[0] + m[0], a[1] + m[1], a[2] + m[2])],
+            ],
+            dtype=np.float32,
+        )
+        self._set_wrench_visible(True)
 
     def _update_contacts(self, state: FrameState) -> None:
         cp, cf = state.contact_pos, state.contact_force
@@ -359,17 +434,33 @@ class SceneNodes:
         """Remove every node of this scene."""
         self.set_ghost(None)
         for h in [
+            self.wrench,
+            self.lever,
+            self.wrench_frame,
+            self.pbar,
+            self.contacts,
             *self.meshes,
             *self.bodies.values(),
-            self.pbar,
-            self.wrench,
-            self.contacts,
         ]:
             h.remove()
 
 
 def _rgb(rgba: tuple[float, ...]) -> tuple[int, int, int]:
     return (round(255 * rgba[0]), round(255 * rgba[1]), round(255 * rgba[2]))
+
+
+def wrench_offset_m(model: SceneModel) -> np.ndarray:
+    """Where the wrench arrows start, from O_p̄ [m] (world axes): level with it, just beyond
+    the peg plate's rim, on the side the ``side`` camera looks from (so the ``front`` view
+    shows them beside the plate, not over the pegs)."""
+    radius = 0.03
+    for bm in model.meshes:
+        if bm.body == PEG_PLATE:
+            radius = max(radius, float(np.max(np.hypot(bm.vertices_b[:, 0], bm.vertices_b[:, 1]))))
+    model.kinematics(np.zeros(model.nq))
+    holes = model.body_pos(HOLE_PLATE)  # it does not move: the same side in every frame
+    h = _away_from_base(model, holes if holes is not None else np.zeros(3))
+    return np.array([h[1], -h[0], 0.0]) * (radius + WRENCH_CLEARANCE_M)
 
 
 CAMERA_PRESETS = ("front", "side", "close-up", "follow")
@@ -420,7 +511,7 @@ def camera_preset(
         distance = max(2.2 * radius, 0.08)
     else:
         centre, radius = model.extent_m([HOLE_PLATE, PEG_PLATE])
-        distance = max(3.6 * radius, 0.15)
+        distance = max(2.4 * radius, 0.15)
     h = _away_from_base(model, centre)
     if name == "side":
         h = np.array([h[1], -h[0]])  # to the right of the arm's reach
@@ -445,4 +536,5 @@ __all__ = [
     "episode_frame",
     "scaled_arrow",
     "seated_depth_m",
+    "wrench_offset_m",
 ]

@@ -19,6 +19,7 @@ from multipih.exceptions import DataFormatError
 HIDDEN_GROUP = 3  # MuJoCo geom groups >= 3 are collision-only / invisible here
 PEG_PLATE = "peg_plate"
 HOLE_PLATE = "hole_plate"
+PBAR_SITE = "peg_nominal"  # the site of the nominal peg frame {p̄}
 _PEG_GEOM = re.compile(r"peg(\d+)$")
 TOUCH_TOL_M = 1e-3  # a contact this close to a peg's cylinder touches it [m]
 
@@ -200,6 +201,7 @@ class SceneModel:
         groups: dict[tuple[int, tuple[float, ...], int], list[tuple[np.ndarray, np.ndarray]]] = {}
         plate = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, PEG_PLATE)
         self.peg_geoms: dict[int, int] = {}  # peg index -> geom id
+        self._peg_g: tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray] | None = None
         for g in range(m.ngeom):
             rgba = m.geom_rgba[g]
             if m.geom_matid[g] >= 0 and np.allclose(rgba, [0.5, 0.5, 0.5, 1.0]):
@@ -282,19 +284,23 @@ class SceneModel:
         depth = np.asarray(depth_m, dtype=float)
         out = np.full(depth.shape, FREE, dtype=np.int8)
         if contact_pos is not None and len(contact_pos) and self.peg_geoms:
-            d, m = self.data, self.model
+            if self._peg_g is None:
+                ks = np.array(sorted(self.peg_geoms), dtype=int)
+                gs = np.array([self.peg_geoms[k] for k in ks], dtype=int)
+                size = self.model.geom_size[gs]
+                self._peg_g = (ks, gs, size[:, 0] + TOUCH_TOL_M, size[:, 1] + TOUCH_TOL_M)
+            ks, gs, r, half = self._peg_g
+            d = self.data
             cp = np.asarray(contact_pos, dtype=float)
-            for k, g in self.peg_geoms.items():
-                if k >= out.size:
-                    continue
-                R = d.geom_xmat[g].reshape(3, 3)
-                local = (cp - d.geom_xpos[g]) @ R  # in the peg's frame (its axis along z)
-                r, half = float(m.geom_size[g, 0]), float(m.geom_size[g, 1])
-                on = (np.hypot(local[:, 0], local[:, 1]) <= r + TOUCH_TOL_M) & (
-                    np.abs(local[:, 2]) <= half + TOUCH_TOL_M
-                )
-                if on.any():
-                    out[k] = TOUCHING
+            # every contact in every peg's frame (its axis along z): (pegs, contacts, 3)
+            local = np.matmul(
+                cp[None, :, :] - d.geom_xpos[gs][:, None, :], d.geom_xmat[gs].reshape(-1, 3, 3)
+            )
+            on = (np.hypot(local[..., 0], local[..., 1]) <= r[:, None]) & (
+                np.abs(local[..., 2]) <= half[:, None]
+            )
+            hit = ks[on.any(axis=1)]
+            out[hit[hit < out.size]] = TOUCHING
         out[depth > 0.0] = IN_HOLE
         out[depth >= seated_m] = SEATED
         return out
@@ -326,6 +332,19 @@ class SceneModel:
         T_p_b[:3, 3] = -T_b_p[:3, :3].T @ T_b_p[:3, 3]
         return T_tool_pbar @ R_y @ T_p_b
 
+    def site_in_body(self, name: str) -> tuple[str, np.ndarray, np.ndarray] | None:
+        """The body a site is fixed to and the site's pose in it (pos (3), quat wxyz (4)), or
+        None if absent."""
+        sid = mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_SITE, name)
+        if sid < 0:
+            return None
+        m = self.model
+        return (
+            self.body_names[int(m.site_bodyid[sid])],
+            m.site_pos[sid].copy(),
+            m.site_quat[sid].copy(),
+        )
+
     def site_parent(self, name: str) -> str | None:
         """The body a site is attached to, or None if absent."""
         sid = mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_SITE, name)
@@ -349,6 +368,7 @@ class SceneModel:
 __all__ = [
     "FREE",
     "IN_HOLE",
+    "PBAR_SITE",
     "PEG_STATE_NAMES",
     "SEATED",
     "TOUCHING",
