@@ -3,12 +3,19 @@
     python benchmarks/bench_viewer.py                      # records a Q1 / UR5e press episode
     python benchmarks/bench_viewer.py --episode e.npz      # or uses yours
     python benchmarks/bench_viewer.py --browser --screenshot docs/figures/viewer.png
+    python benchmarks/bench_viewer.py --compare ../main [--episode e.npz] [--rounds 20]
 
 Prints the median and p95 of ``EpisodeViewer.show_frame`` over random slider moves (forward
 kinematics, body poses, arrows, the readout; the messages are queued for the browser's socket),
 sequential playback moves, and the cost of a skipped ``LiveViewer.push``. With ``--browser`` a
 headless chromium (Debian's ``/usr/bin/chromium``) is connected while measuring. Numbers are
 printed, never asserted.
+
+``--compare DIR`` measures the slider move of the package in ``DIR`` (another worktree, e.g.
+main) against this tree's, interleaved: one worker process per tree, each with its viewer on the
+same episode, and blocks of ``--block-moves`` random moves alternating between them (A B B A
+...) for ``--rounds`` rounds, so both see the same machine load. It prints each tree's median
+and p95 over all moves, the ratio of the medians and the median of the per-round ratios.
 """
 
 from __future__ import annotations
@@ -63,8 +70,83 @@ def stats_ms(xs: list[float]) -> str:
     return f"median {np.median(a):.2f} ms, p95 {np.percentile(a, 95):.2f} ms, max {a.max():.2f} ms"
 
 
+def worker(path: Path) -> None:
+    """A viewer on ``path`` that answers ``moves SEED N`` lines with the times of N random
+    slider moves (JSON), until its stdin closes (``--compare``'s worker)."""
+    import json
+    import sys
+
+    from multipih.viewer.app import EpisodeViewer
+
+    viewer = EpisodeViewer(path, port=0)
+    n = viewer.episode.n_steps
+    print("ready", flush=True)
+    for line in sys.stdin:
+        _, seed, count = line.split()
+        ks = np.random.default_rng(int(seed)).integers(0, n, int(count))
+        print(json.dumps([viewer.show_frame(int(k)) for k in ks]), flush=True)
+    viewer.close()
+
+
+def compare(args: argparse.Namespace, path: Path) -> None:
+    import json
+    import os
+    import subprocess
+    import sys
+
+    trees = {"other": Path(args.compare).resolve(), "this": Path(__file__).resolve().parents[1]}
+    procs = {}
+    for label, tree in trees.items():
+        env = dict(os.environ, PYTHONPATH=str(tree))
+        procs[label] = subprocess.Popen(
+            [sys.executable, __file__, "--worker", str(path)],
+            env=env,
+            stdin=subprocess.PIPE,
+            stdout=subprocess.PIPE,
+            text=True,
+        )
+    for p in procs.values():
+        assert p.stdout is not None
+        while p.stdout.readline().strip() != "ready":
+            pass
+    times: dict[str, list[float]] = {"other": [], "this": []}
+    per_round: dict[str, list[float]] = {"other": [], "this": []}
+    try:
+        for r in range(args.rounds):
+            order = ("other", "this") if r % 2 == 0 else ("this", "other")
+            for label in order:
+                p = procs[label]
+                assert p.stdin is not None and p.stdout is not None
+                p.stdin.write(f"moves {r} {args.block_moves}\n")  # the same moves for both
+                p.stdin.flush()
+                got = json.loads(p.stdout.readline())
+                times[label] += got
+                per_round[label].append(float(np.median(got)))
+    finally:
+        for p in procs.values():
+            assert p.stdin is not None
+            p.stdin.close()
+            p.wait(timeout=30)
+    print(f"other: {trees['other']}\nthis:  {trees['this']}")
+    print(f"{args.rounds} rounds of {args.block_moves} random slider moves each, interleaved")
+    for label in ("other", "this"):
+        print(f"  {label}: {stats_ms(times[label])}")
+    ratio = float(np.median(times["this"]) / np.median(times["other"]))
+    rounds = np.array(per_round["this"]) / np.array(per_round["other"])
+    print(
+        f"  this / other: {ratio:.2f} (medians); per-round ratios: median {np.median(rounds):.2f},"
+        f" range {rounds.min():.2f} to {rounds.max():.2f}"
+    )
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--compare", default=None, help="another tree to compare with (e.g. ../main)")
+    ap.add_argument("--rounds", type=int, default=20, help="with --compare: rounds (default 20)")
+    ap.add_argument(
+        "--block-moves", type=int, default=100, help="with --compare: moves per block (100)"
+    )
+    ap.add_argument("--worker", type=Path, default=None, help=argparse.SUPPRESS)
     ap.add_argument(
         "--episode", type=Path, default=None, help="an episode file (default: record one)"
     )
@@ -73,6 +155,9 @@ def main() -> None:
     ap.add_argument("--screenshot", type=Path, default=None, help="save the browser's screenshot")
     ap.add_argument("--frame", type=int, default=1500, help="frame shown in the screenshot")
     args = ap.parse_args()
+    if args.worker is not None:
+        worker(args.worker)
+        return
 
     from multipih.experiment.episode import Episode
     from multipih.viewer.app import EpisodeViewer
@@ -88,6 +173,9 @@ def main() -> None:
     ep = Episode.load(path)
     dur = float(ep["t_s"][-1] - ep["t_s"][0])
     print(f"episode: {ep.n_steps} frames, {dur:.1f} s, outcome {ep.outcome.get('kind')}")
+    if args.compare:
+        compare(args, path)
+        return
 
     t0 = time.perf_counter()
     viewer = EpisodeViewer(path, port=0)
