@@ -2,7 +2,7 @@
 
 Subcommands: ``validate-sim``, ``generate-models``, ``experiment <name>`` (each experiment module
 ``multipih.experiment.<name>`` provides ``add_arguments(parser)`` and ``run(args) -> int``),
-and the commands later issues add (``demo``, ``view``).
+and the commands later issues add (``demo``, ``view``, ``teach``).
 """
 
 from __future__ import annotations
@@ -25,7 +25,8 @@ EXPERIMENTS = (
     "segmentation",
     "robustness",
 )
-COMMANDS = ("demo", "view")  # modules multipih.<name>_cli with add_arguments / run, if present
+# modules multipih.<name>_cli with add_arguments / run, if present
+COMMANDS = ("demo", "view", "teach")
 
 
 def _validate_sim(args: argparse.Namespace) -> int:

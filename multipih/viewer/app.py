@@ -23,6 +23,7 @@ from multipih.viewer.scene import PEG_PLATE, SceneModel
 from multipih.viewer.server import (
     DEFAULT_HOST,
     DEFAULT_PORT,
+    notify_all,
     run_javascript,
     start_server,
     url_of,
@@ -343,9 +344,7 @@ class EpisodeViewer:
                 ep = Episode.load(entry.path)
                 self._set_episode(index, ep)
             except DataFormatError as exc:
-                self.server.add_notification(
-                    "Cannot show this episode", str(exc), color="red", auto_close_seconds=8.0
-                )
+                notify_all(self.server, "Cannot show this episode", str(exc), color="red")
 
     def _set_episode(self, index: int, ep: Episode) -> None:
         key = (

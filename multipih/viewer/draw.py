@@ -126,7 +126,9 @@ def episode_frame(ep: Episode, k: int, ghost_from_s: float = np.inf) -> FrameSta
     )
 
 
-def _scaled3(v: tuple[float, float, float], scale: float, min_m: float) -> tuple[float, ...]:
+def _scaled3(
+    v: tuple[float, float, float], scale: float, min_m: float
+) -> tuple[float, float, float]:
     """:func:`scaled_arrow` of one vector, in floats (a frame's wrench: no numpy overhead)."""
     n = math.hypot(*v)
     if n == 0.0:

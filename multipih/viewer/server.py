@@ -88,6 +88,14 @@ def run_javascript(server: viser.ViserServer, source: str) -> None:
     server._websock_server.queue_message(_messages.RunJavascriptMessage(source=source))
 
 
+def notify_all(
+    server: viser.ViserServer, title: str, body: str, *, color: str = "blue", seconds: float = 8.0
+) -> None:
+    """A notification in every connected browser (viser's notifications are per client)."""
+    for client in server.get_clients().values():
+        client.add_notification(title, body, color=color, auto_close_seconds=seconds)  # type: ignore[call-overload]
+
+
 def url_of(server: viser.ViserServer) -> str:
     host = server.get_host()
     shown = "127.0.0.1" if host in ("0.0.0.0", "") else host
@@ -101,6 +109,7 @@ __all__ = [
     "DEFAULT_PORT",
     "ViewerError",
     "check_bindable",
+    "notify_all",
     "run_javascript",
     "start_server",
     "url_of",
