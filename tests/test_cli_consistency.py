@@ -45,7 +45,7 @@ def _renderings(default: Any) -> list[str]:
 
 def test_the_tree_has_every_subcommand() -> None:
     names = set(PARSERS)
-    for want in ("validate-sim", "generate-models", "demo", "view", "experiment"):
+    for want in ("validate-sim", "generate-models", "demo", "view", "teach", "experiment"):
         assert f"multipih {want}" in names
     for exp in cli.EXPERIMENTS:
         assert f"multipih experiment {exp}" in names

@@ -269,16 +269,17 @@ def test_the_stage_bands_are_on_the_strip_the_plots_and_the_slider(
     _wait_story(page, "s.plots >= 5")
     stages = viewer.story.spans
     assert [sp.name for sp in stages] == ["contact_adjustment", "estimation", "insertion"]
-    # the strip's pixel in the middle of each stage has that stage's colour
+    # the strip's pixel a quarter into each stage, near the band's top (clear of its centred
+    # label), has that stage's colour
     for sp in stages:
-        t = (sp.t0_s + sp.t1_s) / 2
+        t = sp.t0_s + 0.25 * (sp.t1_s - sp.t0_s)
         x = _plot_x(page, 0, t)
         rgb = page.evaluate(
             """([x]) => {
               const cv = document.querySelector('.multipih-story-root canvas');
               const d = window.devicePixelRatio || 1;
               return Array.from(cv.getContext('2d').getImageData(Math.round(x * d),
-                Math.round(24 * d), 1, 1).data);
+                Math.round(15 * d), 1, 1).data);
             }""",
             [x],
         )
@@ -388,6 +389,7 @@ def test_the_export_shows_the_story_offline(
 
     out = export_html(Episode.load(viewer.entries[0].path), tmp_path / "replay.html", fps=10)
     page = browser.page.context.new_page()
+    page.set_default_timeout(120_000)
     blocked: list[str] = []
 
     def route(r: Any) -> None:

@@ -418,6 +418,12 @@ SOURCE = r"""
   }
 
   S.install = function (cfg) {
+    // the export's player replays its recording (this call too) when it loops or seeks back:
+    // the same story again keeps the panel as it is (no re-render under the pointer)
+    var old = S.cfg;
+    var same = old && S.timer && old.mode === cfg.mode &&
+      ((old.payload && old.payload.id) || "") === ((cfg.payload && cfg.payload.id) || "");
+    if (same) return;
     S.cfg = cfg;
     S.state.mode = cfg.mode;
     if (S.timer) clearInterval(S.timer);

@@ -20,6 +20,7 @@ slower, when the simulation cannot keep up).
 from __future__ import annotations
 
 import dataclasses
+import html
 import math
 import threading
 import time
@@ -486,7 +487,11 @@ class TeachApp:
     def _build_gui(self) -> None:
         gui = self.server.gui
         cfg = self.session.config
-        self.readout: Any = gui.add_html("")
+        self.readout: Any = gui.add_html(
+            '<div class="multipih-teach-readout" style="font-size:0.8em" data-running="0">'
+            f"<b>{html.escape(self.session.peg_set.name)}</b>: press Start, then turn the plate "
+            "(drag the gizmo's ring, the Turn buttons or ←/→) and Save</div>"
+        )
         self.pattern: Any = gui.add_dropdown(
             "Start pattern", list(PATTERNS), initial_value=cfg.pattern
         )
