@@ -5,6 +5,8 @@
 - :class:`LiveViewer` — ``push(...)`` every control step while an episode runs (~30 Hz redraws).
 - :func:`export_html` — a self-contained HTML replay of the 3-D scene that opens offline.
 - :class:`SceneModel` — the scene rebuilt from an episode's MJCF (no viser needed).
+- :class:`TeachSession` / :class:`TeachApp` — ``multipih teach``: a person demonstrates stage 3
+  in the browser, saved in the demonstrations format.
 
 viser is imported only when a server starts. The viewer is the last layer: it may import all of
 multipih; only the CLI imports it.
@@ -21,6 +23,7 @@ if TYPE_CHECKING:  # pragma: no cover
     from multipih.viewer.live import LiveViewer
     from multipih.viewer.scene import SceneModel
     from multipih.viewer.server import ViewerError
+    from multipih.viewer.teach import TeachApp, TeachSession
 
 _WHERE = {
     "EpisodeViewer": "app",
@@ -32,6 +35,8 @@ _WHERE = {
     "LiveViewer": "live",
     "SceneModel": "scene",
     "ViewerError": "server",
+    "TeachApp": "teach",
+    "TeachSession": "teach",
 }
 
 
@@ -49,6 +54,8 @@ __all__ = [
     "LiveViewer",
     "SceneModel",
     "SceneNodes",
+    "TeachApp",
+    "TeachSession",
     "ViewerError",
     "episode_frame",
     "export_html",
