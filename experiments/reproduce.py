@@ -15,6 +15,12 @@ Steps, in this order (``<out>/<step>/`` each):
                 protocol)
   pipeline      multipih experiment pipeline --sets Q1 Q2 Q3 --trials 40 --no-episodes
   seed004       python experiments/seed004.py --sets Q1 Q2 Q3 --trials 40 --trials-Q1 100
+  monitoring    multipih experiment monitoring --sets Q1 Q2 Q3 --episodes 20: record honest
+                episodes, fit and score the contact-state monitors
+  segmentation  multipih experiment segmentation --sets Q1 Q2 Q3: seed 001's GMM-HMM on the
+                committed demonstrations (demos/)
+
+Not here: results/robustness (issue #17's table, run by hand) and results/archive.
 
 A step's folder must be fresh (absent, empty, or only a README.md): ``--replace`` moves what is
 there into ``<out>/.replaced-<time>/<step>/`` first. ``--resume`` continues a reproduction that
@@ -55,7 +61,17 @@ from importlib.metadata import PackageNotFoundError, version
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
-STEPS = ("validate-sim", "estimation", "skills", "table3", "stage1", "pipeline", "seed004")
+STEPS = (
+    "validate-sim",
+    "estimation",
+    "skills",
+    "table3",
+    "stage1",
+    "pipeline",
+    "seed004",
+    "monitoring",
+    "segmentation",
+)
 PACKAGES = ("multipih", "mujoco", "numpy", "scipy", "pin", "ruckig", "scikit-learn")
 REPRODUCED = "REPRODUCED.md"
 #: a step folder's record of this reproduction (revision, invocation, finished commands)
@@ -243,6 +259,28 @@ def build_steps(out: Path, *, quick: bool = False, only: tuple[str, ...] = STEPS
         )
         s.commands.append(
             _script(s.folder, "seed004.py", "--sets", *sets, *sizes, "--out", _rel(s.folder))
+        )
+    if s := step("monitoring"):
+        s.commands.append(
+            _multipih(
+                s.folder,
+                "experiment",
+                "monitoring",
+                "--sets",
+                *sets,
+                "--episodes",
+                "3" if quick else "20",  # the held-out split needs >= 2 episodes
+                "--out",
+                _rel(s.folder),
+                "--processes",
+                procs,
+            )
+        )
+    if s := step("segmentation"):
+        s.commands.append(
+            _multipih(
+                s.folder, "experiment", "segmentation", "--sets", *sets, "--out", _rel(s.folder)
+            )
         )
     return steps
 

@@ -262,14 +262,35 @@ def _descend(
     return out
 
 
-def test_guarded_until_the_press_is_first_reached():
+def test_guarded_until_the_press_is_held():
     cfg = InsertionConfig(method="A", approach_vz=0.001, max_vz=0.005)
     # a light touch (1.5 N, above the contact threshold, below the 5 N press) stays guarded
     vz = [v for _, v in _descend(cfg, lambda i, z: 1.5, 200)]
     assert min(vz) == pytest.approx(-0.001)
-    # once 5 N was read, a loss of contact may be followed at max_vz
+    # an impact spike (10 ms over 5 N) is not the press: the descent after it stays guarded
     vz = [v for _, v in _descend(cfg, lambda i, z: 6.0 if i < 5 else 0.0, 200)]
+    assert min(vz) == pytest.approx(-0.001)
+    # once the contact has lasted load_hold_s (50 ms = 25 steps) with 5 N met in it, a loss of
+    # contact may be followed at max_vz
+    vz = [v for _, v in _descend(cfg, lambda i, z: 6.0 if i < 25 else 0.0, 200)]
     assert min(vz) == pytest.approx(-0.005)
+    vz = [v for _, v in _descend(cfg, lambda i, z: 6.0 if i < 24 else 0.0, 200)]
+    assert min(vz) == pytest.approx(-0.001)
+    # a press that hovers about 5 N (the force loop at work) is reached: the contact is unbroken
+    vz = [v for _, v in _descend(cfg, lambda i, z: (5.5, 4.5)[i % 2] if i < 30 else 0.0, 200)]
+    assert min(vz) == pytest.approx(-0.005)
+    # a broken contact starts the count again: two 40 ms contacts with a gap are not one
+    vz = [v for _, v in _descend(cfg, lambda i, z: 6.0 if i < 20 or 21 <= i < 41 else 0.0, 200)]
+    assert min(vz) == pytest.approx(-0.001)
+    # a contact that lasts but never meets 5 N is not the press
+    vz = [v for _, v in _descend(cfg, lambda i, z: 4.0 if i < 60 else 0.0, 200)]
+    assert min(vz) == pytest.approx(-0.001)
+    # load_hold_s = 0: the first reading at 5 N ends the guard (the former rule)
+    cfg0 = InsertionConfig(method="A", approach_vz=0.001, max_vz=0.005, load_hold_s=0.0)
+    vz = [v for _, v in _descend(cfg0, lambda i, z: 6.0 if i < 1 else 0.0, 200)]
+    assert min(vz) == pytest.approx(-0.005)
+    with pytest.raises(ConfigError, match="load_hold_s"):
+        InsertionConfig(load_hold_s=-0.01)
 
 
 def test_first_contact_in_the_holes_keeps_the_zones_counted_from_the_start():

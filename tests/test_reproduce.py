@@ -110,6 +110,11 @@ def test_dry_run_lists_every_step_and_each_command_parses(
     assert (ROOT / skills.estimation).resolve() == (out / "estimation").resolve()
     (vs,) = parsed["validate-sim"]
     assert vs.drives == (["wrist"] if quick else ["ur5e", "wrist"])
+    (mon,) = parsed["monitoring"]
+    (seg,) = parsed["segmentation"]
+    assert mon.sets == seg.sets == sets
+    assert mon.episodes == (3 if quick else 20) and not mon.evaluate_only
+    assert seg.demos is None  # the committed demonstrations
 
 
 def test_the_default_commands_are_the_documented_ones(
@@ -128,6 +133,9 @@ def test_the_default_commands_are_the_documented_ones(
         "multipih experiment estimation --sets Q1 --trials 180 --out results/estimation/Q1 "
         "--drive ur5e --processes 1",
         "python experiments/validate_all.py --out results/validate-sim",
+        "multipih experiment monitoring --sets Q1 Q2 Q3 --episodes 20 --out results/monitoring "
+        "--processes 2",
+        "multipih experiment segmentation --sets Q1 Q2 Q3 --out results/segmentation",
     ):
         assert f"  $ {cmd}\n" in text, cmd
     assert not no_runs

@@ -110,10 +110,17 @@ class InsertionConfig:
         kd_tau_s: time constant of that low-pass [s] (an unfiltered derivative of a reading
             against a stiff contact makes a period-2 limit cycle).
         max_vz: speed limit along z [m/s].
-        approach_vz: downward speed limit until the reading f_z first reaches ``force_z_n``
+        approach_vz: downward speed limit until the press is reached (``load_hold_s``)
             (a guarded move: a stiff arm meeting the plate at ``max_vz`` makes an impact spike,
             and at 2 mm/s a Q3 tip tilted by 9° wedged at a bore's edge with 60 N) [m/s].
         contact_force_n: the reading f_z that counts as the first contact [N].
+        load_hold_s: the press counts as reached (ending the guarded approach) once the reading
+            has met ``force_z_n`` within one unbroken contact (f_z >= ``contact_force_n``) that
+            has lasted this long: an impact spike at the touch, after which the contact is lost,
+            is not a press (measured, Q3 seed 004 ±7°: a 6 ms spike to 4.7 N as a tilted tip met
+            a chamfer ended the guard, the command then chased 5 N at ``max_vz`` into repeated
+            impacts and saturated the sensor 150 ms later); 0: the first reading at
+            ``force_z_n`` [s].
         slide_vz: downward speed limit once the command has gone ``slide_after_m`` below the
             first-contact height (or below the start without contact, when ``contact_within_m``
             is set) — the pegs are then in their holes and slide [m/s].
@@ -157,6 +164,7 @@ class InsertionConfig:
     max_vz: float = 0.005
     approach_vz: float = 0.001
     contact_force_n: float = 1.0
+    load_hold_s: float = 0.05
     slide_vz: float = 0.015
     slide_after_m: float = 0.003
     contact_within_m: float | None = None
@@ -186,6 +194,7 @@ class InsertionConfig:
         check_positive("max_vz", self.max_vz)
         check_positive("approach_vz", self.approach_vz)
         check_positive("contact_force_n", self.contact_force_n)
+        check_nonneg("load_hold_s", self.load_hold_s)
         check_positive("slide_vz", self.slide_vz)
         check_positive("slide_after_m", self.slide_after_m)
         if self.contact_within_m is not None:
@@ -320,7 +329,9 @@ class InsertionController(Controller):
         self._e_prev = math.nan
         self._de = 0.0
         self._touched = False
-        self._loaded = False  # f_z has reached force_z_n once
+        self._loaded = False  # the press has been reached (see load_hold_s)
+        self._t_in_contact = 0.0  # how long f_z has stayed >= contact_force_n [s]
+        self._met_press = False  # ... and whether it met force_z_n in that time
         self._last_omega = 0.0
         self._z_travel = 0.0  # commanded z since reset [m]
         self._z_contact = 0.0  # ... at the first contact (0 until then)
@@ -338,6 +349,8 @@ class InsertionController(Controller):
         self._de = 0.0
         self._touched = False
         self._loaded = False
+        self._t_in_contact = 0.0
+        self._met_press = False
         self._last_omega = 0.0
         self._z_travel = 0.0
         self._z_contact = 0.0
@@ -422,8 +435,17 @@ class InsertionController(Controller):
             self._de += self._a_d * ((e - self._e_prev) / self._dt - self._de)
         self._e_prev = e
         vz = -(cfg.kp_z * e + cfg.kd_z * self._de)
-        if not self._loaded and fz >= cfg.force_z_n:
-            self._loaded = True
+        if not self._loaded:
+            # the press is reached once the reading has met force_z_n within one unbroken
+            # contact (f_z >= contact_force_n) that has lasted load_hold_s
+            if fz >= cfg.contact_force_n:
+                self._t_in_contact += self._dt
+                self._met_press = self._met_press or fz >= cfg.force_z_n
+                # (a tolerance: the sum of dt_s steps is not exactly the hold)
+                self._loaded = self._met_press and self._t_in_contact >= cfg.load_hold_s - 1e-9
+            else:
+                self._t_in_contact = 0.0
+                self._met_press = False
         if not self._touched and fz >= cfg.contact_force_n:
             self._touched = True
             if cfg.contact_within_m is None or -self._z_travel < cfg.contact_within_m:
