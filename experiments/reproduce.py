@@ -459,11 +459,25 @@ def write_reproduced(
 # -- running ------------------------------------------------------------------------------------
 
 
+def command_env(base: dict[str, str] | None = None) -> dict[str, str]:
+    """The commands' environment: this checkout first on ``PYTHONPATH`` — a script's own folder
+    comes first on its path, and ``import multipih`` would otherwise find whatever checkout the
+    editable install points at (a reproduction in a worktree of another revision would silently
+    run the main checkout's code) — and one BLAS thread per process."""
+    env = dict(os.environ if base is None else base)
+    rest = env.get("PYTHONPATH", "")
+    env["PYTHONPATH"] = str(ROOT) + (os.pathsep + rest if rest else "")
+    env["PYTHONUNBUFFERED"] = "1"
+    for k in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
+        env.setdefault(k, "1")
+    return env
+
+
 def run_command(cmd: Command) -> int:
     """Run one command from the repository root; its stdout is shown and kept in
     ``<folder>/reproduce.log``, its stderr (progress) goes straight to the terminal."""
     cmd.folder.mkdir(parents=True, exist_ok=True)
-    env = {**os.environ, "PYTHONUNBUFFERED": "1"}
+    env = command_env()
     with (cmd.folder / "reproduce.log").open("a", encoding="utf-8") as log:
         log.write(f"$ {cmd.shown}\n")
         proc = subprocess.Popen(cmd.argv, cwd=ROOT, env=env, stdout=subprocess.PIPE, text=True)

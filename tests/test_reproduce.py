@@ -5,7 +5,9 @@ from __future__ import annotations
 
 import importlib.util
 import json
+import os
 import shlex
+import subprocess
 import sys
 from pathlib import Path
 from types import ModuleType
@@ -252,3 +254,23 @@ def test_resume_refuses_another_revision_other_arguments_a_dirty_tree_and_foreig
         reproduce.main([*argv, "--resume"])
     with pytest.raises(SystemExit, match="expected one of them, got both"):
         reproduce.main([*argv, "--resume", "--replace"])
+
+
+def test_commands_import_this_checkout() -> None:
+    # a worktree's reproduction must run the worktree's code, not the editable install's
+    env = reproduce.command_env({"PYTHONPATH": "/elsewhere", "OMP_NUM_THREADS": "2"})
+    assert env["PYTHONPATH"].split(os.pathsep) == [str(reproduce.ROOT), "/elsewhere"]
+    assert env["OMP_NUM_THREADS"] == "2" and env["MKL_NUM_THREADS"] == "1"
+    assert reproduce.command_env({})["PYTHONPATH"] == str(reproduce.ROOT)
+    code = (
+        "import multipih, pathlib; print(pathlib.Path(multipih.__file__).resolve().parent.parent)"
+    )
+    res = subprocess.run(
+        [sys.executable, "-c", code],
+        cwd="/",
+        env=reproduce.command_env(),
+        capture_output=True,
+        text=True,
+        check=True,
+    )
+    assert Path(res.stdout.strip()) == reproduce.ROOT.resolve()
