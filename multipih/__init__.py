@@ -14,7 +14,14 @@ Notation used across the package:
 
 from __future__ import annotations
 
+import os as _os
+
 __version__ = "0.1.0"
+
+# MuJoCo picks its OpenGL backend when it is first imported: on a machine without a display the
+# offscreen renderer (the RL environment's tool cameras) needs EGL. A user's choice is kept.
+if not _os.environ.get("MUJOCO_GL") and not _os.environ.get("DISPLAY"):
+    _os.environ["MUJOCO_GL"] = "egl"
 
 from multipih.exceptions import (
     CommandError,

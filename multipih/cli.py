@@ -25,7 +25,8 @@ EXPERIMENTS = (
     "segmentation",
     "robustness",
 )
-COMMANDS = ("demo", "view")  # modules multipih.<name>_cli with add_arguments / run, if present
+# modules multipih.<name>_cli with add_arguments / run, if present
+COMMANDS = ("demo", "view", "rl")
 
 
 def _validate_sim(args: argparse.Namespace) -> int:
