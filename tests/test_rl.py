@@ -167,6 +167,15 @@ def test_training_runs_checkpoints_and_resumes(tmp_path: Path) -> None:
     # other settings are refused, naming them
     with pytest.raises(ConfigError, match="seed"):
         train(_small(seed=5), out)
+    # and so is other code (the package's fingerprint)
+    import json
+
+    meta = json.loads((out / "settings.json").read_text())
+    assert meta["code"] and "revision" in meta
+    meta["code"] = "0000"
+    (out / "settings.json").write_text(json.dumps(meta))
+    with pytest.raises(ConfigError, match="other code"):
+        train(_small(steps=200), out)
 
 
 def test_episodes_past_a_lost_checkpoint_are_dropped(tmp_path: Path) -> None:

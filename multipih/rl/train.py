@@ -9,7 +9,8 @@ actor and critic, the encoders trained by the critic's loss only (Yarats et al.;
 extractor out). SAC-Force feeds the six averaged F/T values straight to the same heads.
 
 :func:`train` writes into one folder and **resumes** it: ``settings.json`` (refused on resume
-with other settings), ``checkpoint.zip`` and ``replay_buffer.pkl`` every ``checkpoint_every``
+with other settings or other code: the package's fingerprint, as the experiments' runner),
+``checkpoint.zip`` and ``replay_buffer.pkl`` every ``checkpoint_every``
 steps (with ``progress.json``: the steps done, wall time) and, at the same moments, the episodes
 finished since in ``monitor.csv`` (step at the episode's end, return, length, outcome — so a
 stopped run loses only the steps after its last checkpoint, which a resume runs again); at the
@@ -264,9 +265,25 @@ def train(settings: SACSettings, folder: Path | str, *, log: Callable[[str], Non
     if out.exists() and not out.is_dir():
         raise ConfigError(f"out: expected a folder, got a file {out}")
     out.mkdir(parents=True, exist_ok=True)
+    from multipih.experiment.episode import git_revision
+    from multipih.experiment.runner import code_fingerprint
+
     mine = settings.as_dict()
-    want: dict[str, Any] = {"hash": settings.hash, "settings": mine}
+    code = code_fingerprint()
+    want: dict[str, Any] = {
+        "hash": settings.hash,
+        "settings": mine,
+        "code": code,
+        "revision": git_revision(),
+    }
     have = _read_json(out / SETTINGS)
+    if have is not None and have.get("hash") == settings.hash and have.get("code") != code:
+        raise ConfigError(
+            f"out: {out} holds a training made with other code (the multipih package's "
+            f"fingerprint {have.get('code')!r} at revision {have.get('revision')!r}, now "
+            f"{code!r}): its checkpoint came from the old code; resume it with that code (a "
+            "worktree of its revision) or use another folder"
+        )
     if have is not None and have.get("hash") != settings.hash:
         old = have.get("settings", {})
         free = ("steps", "checkpoint_every")
