@@ -214,3 +214,30 @@ def test_cli_errors_are_clean(tmp_path: Path, capsys: pytest.CaptureFixture[str]
     f.write_text("x")
     rc = main(["rl", "train", "--observation", "force", "--steps", "5", "--out", str(f)])
     assert rc == 2 and "folder" in capsys.readouterr().err
+
+
+def test_a_trained_policy_runs_in_the_robustness_table(tmp_path: Path) -> None:
+    import json
+
+    from multipih.rl.evaluate import why_not
+
+    pol = tmp_path / "policies"
+    train(_small(steps=70, learning_starts=60, checkpoint_every=70), pol / "sac_force")
+    thk = __import__("multipih.geometry", fromlist=["load_set"]).load_set("THT4")
+    assert why_not(pol, "sac_force", thk) == ""
+    assert "trained on THT4" in why_not(pol, "sac_force", thk.replace(name="other"))
+    assert "sac_sv" in why_not(pol, "sac_sv", thk)
+    out = tmp_path / "rob"
+    argv = ["experiment", "robustness", "--sets", "THT4", "--methods", "sac_force", "sac_sv"]
+    argv += ["--scenarios", "none", "pos2", "--trials", "1", "--processes", "1"]
+    argv += ["--policies", str(pol), "--out", str(out)]
+    assert main(argv) == 0
+    rows = [json.loads(ln) for ln in (out / "results.jsonl").read_text().splitlines()]
+    assert {r["method"] for r in rows} == {"sac_force"} and len(rows) == 2
+    assert all("success" in r and r["steps"] >= 1 for r in rows)
+    summary = json.loads((out / "summary.json").read_text())
+    assert "THT4/sac_sv" in summary["not_applicable"]
+    assert "SAC-Force" in (out / "robustness.md").read_text()
+    # another policy in the same folder is refused (its weights are a setting)
+    train(_small(steps=140, learning_starts=60, checkpoint_every=70), pol / "sac_force")
+    assert main(argv) == 2

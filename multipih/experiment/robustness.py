@@ -246,6 +246,29 @@ for _name, _label, _paper in (
 register_method(RobustnessMethod("multipih", "multipih", _multipih_trial))
 
 
+def _rl_trial(spec: dict[str, Any]) -> dict[str, Any]:
+    from multipih.rl.evaluate import rl_trial  # the [rl] extra, imported in the worker
+
+    return rl_trial(spec)
+
+
+#: seed 004's SAC agents, trained by ``multipih rl train`` (``--policies``; multipih.rl)
+RL_METHODS = ("sac_force", "sac_sv")
+for _name, _label, _paper in (
+    ("sac_force", "SAC-Force", "SAC-Force"),
+    ("sac_sv", "SAC-SV", "SAC-SV"),
+):
+    register_method(RobustnessMethod(_name, _label, _rl_trial, _paper))
+
+
+def _rl_why_not(policies: str | None, method: str, peg_set: PegHoleSet) -> str:
+    try:
+        from multipih.rl.evaluate import why_not
+    except (ImportError, MultipihError) as e:
+        return f"the [rl] extra is not installed ({e})"
+    return why_not(policies, method, peg_set)
+
+
 def method_label(name: str, peg_set: PegHoleSet, tilt_spread_deg: float = 10.0) -> str:
     """A method's label in one set's table (multipih's says which variant)."""
     if name == "multipih":
@@ -328,6 +351,12 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
         choices=["directed", "spiral"],
         help="the three-stage strategy's stage-1 search (default directed)",
     )
+    p.add_argument(
+        "--policies",
+        default=None,
+        help="folder of trained SAC policies (ROOT/sac_force, ROOT/sac_sv from multipih rl "
+        "train) for the methods sac_force and sac_sv (default none: those cells are n/a)",
+    )
     add_force_new_argument(p)
     add_scheduler_argument(p)
 
@@ -366,9 +395,12 @@ def run(args: argparse.Namespace) -> int:
     if len(set(names)) != len(names):
         raise ConfigError(f"--sets: expected sets with distinct names, got {names}")
     skipped: dict[tuple[str, str], str] = {}
+    policies = getattr(args, "policies", None)
     for s, spec in specs_by_set.items():
         for m in methods:
             why = METHODS[m].why_not(spec)
+            if not why and m in RL_METHODS:
+                why = _rl_why_not(policies, m, spec)
             if why:
                 skipped[(s, m)] = why
     # the seeds must fit the int range every method's generators take
@@ -386,6 +418,7 @@ def run(args: argparse.Namespace) -> int:
             "tilt_spread_deg": float(args.tilt_spread),
             "search": args.search,
             "out": str(out),
+            **({"policies": str(policies)} if m in RL_METHODS else {}),
         }
         for i in range(args.trials)  # trial-major: an interrupted run covers every cell
         for s in sets
@@ -402,6 +435,11 @@ def run(args: argparse.Namespace) -> int:
         "tilt_spread_deg": float(args.tilt_spread),
         "search": args.search,
     }
+    rl_used = sorted({str(x["method"]) for x in specs if x["method"] in RL_METHODS})
+    if rl_used:  # the policies' weights (absent without RL trials: older folders resume)
+        from multipih.rl.evaluate import fingerprint
+
+        settings["policies"] = {m: fingerprint(str(policies), m) for m in rl_used}
     t0 = time.perf_counter()
     rows = run_trials(
         robustness_trial,
