@@ -225,3 +225,23 @@ def test_validate_sim_passes_on_tht4_with_a_thin_boards_tilt_checks() -> None:
         replace(checks[1], deg=3.0, limit_m=0.005),
         replace(checks[1], deg=10.0, limit_m=0.005),
     ]
+
+
+def test_the_search_budget_follows_the_tolerance() -> None:
+    from multipih.experiment.baselines import (
+        SEARCH_MAX_S,
+        SEARCH_MIN_S,
+        default_budget_s,
+        search_budget_s,
+    )
+
+    tht = load_set("THT4")
+    b = [search_budget_s(tht, BaselineConfig(search_half_range_m=a)) for a in (1e-3, 2e-3, 5e-3)]
+    assert b[0] == SEARCH_MIN_S and b[0] < b[1] < b[2] <= SEARCH_MAX_S
+    # ±2 mm: 1.2 × the spiral's time over the square (radius 2√2 mm, pitch 0.18 mm, 5 mm/s)
+    assert b[1] == pytest.approx(1.2 * math.pi * 8.0 / 0.18 / 5.0)
+    # from the belief only: the nominal clearance sets the pitch, the tolerance the range
+    q1 = load_set("Q1")
+    assert search_budget_s(q1, BaselineConfig(search_half_range_m=5e-3)) == SEARCH_MAX_S
+    cfg = BaselineConfig(method="spiral", search_half_range_m=5e-3)
+    assert default_budget_s(q1, cfg) < 120.0  # inside the simulator's backstop

@@ -149,7 +149,7 @@ def tiny(tmp_path_factory: pytest.TempPathFactory) -> Path:
     to 0.5 s so that the ±5 mm spiral gives up quickly)."""
     out = tmp_path_factory.mktemp("robustness")
     mp = pytest.MonkeyPatch()
-    mp.setattr(baselines, "SEARCH_BUDGET_S", 0.5)
+    mp.setattr(baselines, "search_budget_s", lambda peg_set, cfg: 0.5)
     try:
         rc = main(_args(out))
     finally:

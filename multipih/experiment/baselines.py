@@ -25,6 +25,7 @@ import numpy as np
 
 from multipih._validate import check_range, check_seed
 from multipih.control.baseline import METHODS, BaselineConfig, BaselineController, BaselinePrior
+from multipih.control.search import SpiralPath
 from multipih.control.upright import UprightStrategy
 from multipih.exceptions import ConfigError
 from multipih.geometry import PegHoleSet, load_set
@@ -76,19 +77,37 @@ def scenario_spread(scenario: str | tuple[float, float]) -> tuple[float, float]:
     return a, b
 
 
-#: the searches' time in the plane, from contact to the budget's end [s]
-SEARCH_BUDGET_S = 10.0
+#: the least time a search gets in the plane [s] (seed 004's searches on a ±2 mm tolerance)
+SEARCH_MIN_S = 10.0
+#: the search's time: this times the spiral's time to sweep the whole tolerance square
+SEARCH_COVER_MARGIN = 1.2
+#: the most time a search gets [s]: a cell's cycle has a limit, and the episode stays inside
+#: the simulator's 120 s backstop (Q1's 0.036 mm pitch would take 1047 s to sweep ±5 mm)
+SEARCH_MAX_S = 60.0
+
+
+def search_budget_s(peg_set: PegHoleSet, cfg: BaselineConfig) -> float:
+    """A search's time in the plane, from the belief: the spiral's time to sweep the tolerance
+    square (radius √2·a, at the pitch from the nominal clearance, at the search speed) ×
+    :data:`SEARCH_COVER_MARGIN`, at least :data:`SEARCH_MIN_S` and at most
+    :data:`SEARCH_MAX_S` — the random search gets the same. (A fixed 10 s ended ±5 mm searches
+    long before the spiral could reach the corners: THT4's 0.18 mm pitch sweeps ±5 mm in
+    175 s.)"""
+    pitch = cfg.pitch_fraction * 2.0 * peg_set.radial_clearance_mm * 1e-3
+    radius = math.sqrt(2.0) * cfg.search_half_range_m
+    cover = SpiralPath.length_to_cover_m(radius, pitch) / cfg.search_speed_m_s
+    return min(SEARCH_MAX_S, max(SEARCH_MIN_S, SEARCH_COVER_MARGIN * cover))
 
 
 def default_budget_s(peg_set: PegHoleSet, cfg: BaselineConfig) -> float:
     """An episode's budget: the start gap and the peg length at the insertion speed (straight
     down: its descent; the searches: the press's free speed press / D) with 50 % to spare,
-    plus :data:`SEARCH_BUDGET_S` for a search, plus 1 s."""
+    plus :func:`search_budget_s` for a search, plus 1 s."""
     travel = peg_set.peg_length_m + START_GAP_M
     if cfg.method == "straight_down":
         return 1.5 * travel / cfg.descent_speed_m_s + 1.0
     v = min(cfg.press_n / cfg.press_damping_ns_m, cfg.press_max_speed_m_s)
-    return 1.5 * travel / v + SEARCH_BUDGET_S + 1.0
+    return 1.5 * travel / v + search_budget_s(peg_set, cfg) + 1.0
 
 
 def make_baseline(
