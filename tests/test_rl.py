@@ -193,8 +193,35 @@ def test_two_environments_in_subprocesses(tmp_path: Path) -> None:
 
 
 def test_sac_sv_trains_a_few_steps(tmp_path: Path) -> None:
-    s = _small(observation="stereo", steps=70, learning_starts=60, batch_size=8, buffer_size=200)
+    import json
+
+    from multipih.rl.train import load_buffer
+
+    s = _small(
+        observation="stereo",
+        steps=70,
+        learning_starts=60,
+        batch_size=8,
+        buffer_size=200,
+        checkpoint_every=35,
+    )
     train(s, tmp_path / "sv")
+    # the image buffer is saved in chunks appended at each checkpoint, not one big pickle
+    prog = json.loads((tmp_path / "sv" / "progress.json").read_text())
+    assert prog["buffer"]["kind"] == "chunks"
+    assert [(c["start"], c["end"]) for c in prog["buffer"]["chunks"]] == [(0, 35), (35, 70)]
+    assert not (tmp_path / "sv" / "replay_buffer.pkl").exists()
+    s2 = _small(
+        observation="stereo",
+        steps=90,
+        learning_starts=60,
+        batch_size=8,
+        buffer_size=200,
+        checkpoint_every=35,
+    )
+    train(s2, tmp_path / "sv")
+    prog = json.loads((tmp_path / "sv" / "progress.json").read_text())
+    assert prog["steps"] == 90 and prog["buffer"]["chunks"][-1]["end"] == 90
     from stable_baselines3 import SAC
 
     from multipih.rl.train import make_model_kwargs
@@ -205,6 +232,16 @@ def test_sac_sv_trains_a_few_steps(tmp_path: Path) -> None:
     enc = model.policy.critic.features_extractor.enc
     assert sorted(enc) == ["cam0", "cam1"]  # two separate encoders
     assert model.policy.actor.features_extractor is model.policy.critic.features_extractor
+    # the chunks restore the buffer: 90 transitions of real images
+    from stable_baselines3.common.buffers import DictReplayBuffer
+
+    model.replay_buffer = DictReplayBuffer(
+        200, model.observation_space, model.action_space, device="cpu"
+    )
+    load_buffer(model, tmp_path / "sv", prog["buffer"])
+    buf = model.replay_buffer
+    assert buf.pos == 90 and buf.observations["cam0"][:90].std() > 5.0
+    assert not buf.observations["cam0"][90:].any()
 
 
 def test_cli_errors_are_clean(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:

@@ -256,6 +256,68 @@ def _trim_monitor(path: Path, steps: int) -> None:
         _append_monitor(path, rows)
 
 
+#: the replay buffer of an image run, in chunks appended at each checkpoint (a whole pickle of
+#: SAC-SV's 50 000 image pairs is ~10 GB, rewritten every checkpoint)
+CHUNKS = "replay_chunks"
+_BUFFER_FIELDS = ("actions", "rewards", "dones", "timeouts")
+
+
+def _buffer_pos(buf: Any) -> int:
+    return int(buf.buffer_size if buf.full else buf.pos)
+
+
+def save_buffer(model: Any, out: Path, chunked: bool, state: dict[str, Any]) -> dict[str, Any]:
+    """Save the replay buffer: a pickle (SB3's), or for ``chunked`` the transitions since the
+    last save as one more compressed chunk (``state`` says what is saved; returned updated).
+    A buffer that wrapped around is saved whole (its old chunks would be stale)."""
+    buf = model.replay_buffer
+    if not chunked or buf.full:
+        tmp = out / (REPLAY + ".tmp")
+        model.save_replay_buffer(tmp)
+        tmp.replace(out / REPLAY)
+        return {"kind": "pickle"}
+    folder = out / CHUNKS
+    folder.mkdir(exist_ok=True)
+    chunks = list(state.get("chunks", [])) if state.get("kind") == "chunks" else []
+    start = chunks[-1]["end"] if chunks else 0
+    pos = _buffer_pos(buf)
+    if pos > start:
+        arrays: dict[str, np.ndarray] = {}
+        for k, v in buf.observations.items():
+            arrays[f"obs.{k}"] = v[start:pos]
+            arrays[f"next.{k}"] = buf.next_observations[k][start:pos]
+        for name in _BUFFER_FIELDS:
+            arrays[name] = getattr(buf, name)[start:pos]
+        name = f"{len(chunks):04d}.npz"
+        np.savez_compressed(folder / name, **arrays)  # type: ignore[arg-type]
+        chunks.append({"file": name, "start": start, "end": pos})
+    return {"kind": "chunks", "chunks": chunks}
+
+
+def load_buffer(model: Any, out: Path, state: dict[str, Any]) -> None:
+    """Fill the model's replay buffer from what :func:`save_buffer` wrote (``state``: the last
+    checkpoint's; chunks written after it are ignored)."""
+    if state.get("kind") != "chunks":
+        model.load_replay_buffer(out / REPLAY)
+        return
+    buf = model.replay_buffer
+    end = 0
+    for c in state["chunks"]:
+        path = out / CHUNKS / c["file"]
+        if c["start"] != end or not path.is_file():
+            raise ConfigError(f"replay buffer: chunk {path} missing or out of order")
+        with np.load(path) as z:
+            a, b = int(c["start"]), int(c["end"])
+            for k in buf.observations:
+                buf.observations[k][a:b] = z[f"obs.{k}"]
+                buf.next_observations[k][a:b] = z[f"next.{k}"]
+            for name in _BUFFER_FIELDS:
+                getattr(buf, name)[a:b] = z[name]
+        end = int(c["end"])
+    buf.pos = end
+    buf.full = False
+
+
 def train(settings: SACSettings, folder: Path | str, *, log: Callable[[str], None] = print) -> Path:
     """Train (or resume training) into ``folder``; returns the final policy's path."""
     from stable_baselines3 import SAC
@@ -310,7 +372,7 @@ def train(settings: SACSettings, folder: Path | str, *, log: Callable[[str], Non
         if settings.observation == "stereo":
             custom["policy_kwargs"] = make_model_kwargs(settings)
         model = SAC.load(out / CHECKPOINT, env=env, device="cpu", custom_objects=custom)
-        model.load_replay_buffer(out / REPLAY)
+        load_buffer(model, out, dict(progress.get("buffer", {})))
         log(f"rl: resuming {out} at step {done} of {settings.steps}")
     else:
         model = make_model(settings, env)
@@ -318,6 +380,8 @@ def train(settings: SACSettings, folder: Path | str, *, log: Callable[[str], Non
     wall0 = float(progress.get("wall_s", 0.0))
 
     episodes: list[dict[str, Any]] = []
+    chunked = settings.observation == "stereo"
+    buffer = [dict(progress.get("buffer", {})) if done else {}]
 
     class Checkpoint(BaseCallback):  # type: ignore[misc]
         def _on_step(self) -> bool:
@@ -327,16 +391,24 @@ def train(settings: SACSettings, folder: Path | str, *, log: Callable[[str], Non
                 if ep is not None:
                     row = {"step": n, "r": ep["r"], "l": ep["l"], "outcome": info.get("outcome")}
                     episodes.append(row)
+            return True
+
+        def _on_rollout_end(self) -> None:
+            # here, not in _on_step: SB3 stores a step's transition after _on_step, so the
+            # buffer and the step count agree only once the rollout (one step for SAC) ended
+            n = int(self.model.num_timesteps)
             if n % settings.checkpoint_every < settings.n_envs or n >= settings.steps:
                 _append_monitor(monitor, episodes)
                 episodes.clear()
                 model: Any = self.model
-                model.save(out / CHECKPOINT)
-                model.save_replay_buffer(out / REPLAY)
+                # the buffer, then the model (written aside and moved), then the progress that
+                # names both: a stop in between resumes from the previous checkpoint
+                buffer[0] = save_buffer(model, out, chunked, buffer[0])
+                model.save(out / (CHECKPOINT + ".tmp.zip"))
+                (out / (CHECKPOINT + ".tmp.zip")).replace(out / CHECKPOINT)
                 wall = wall0 + time.perf_counter() - t_start
-                _write_json(out / PROGRESS, {"steps": n, "wall_s": wall})
+                _write_json(out / PROGRESS, {"steps": n, "wall_s": wall, "buffer": buffer[0]})
                 log(f"rl: {n}/{settings.steps} steps, {wall:.0f} s wall")
-            return True
 
     remaining = settings.steps - done
     if remaining > 0:
