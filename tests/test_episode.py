@@ -69,3 +69,37 @@ def test_truncated_foreign_and_malformed_files_are_refused(
         Episode.load(tmp_path / "missing.npz")
     with pytest.raises(DataFormatError, match="expected an episode file or a folder"):
         episode_files(tmp_path / "nowhere")
+
+
+def test_a_monitor_track_round_trips_and_version_1_files_still_load(
+    episode: Episode, tmp_path: Path
+) -> None:
+    n = episode.n_steps
+    names = ["free", "tilted", "seated"]
+    states = np.where(np.arange(n) < n // 2, 0, 2)
+    states[0] = -1  # no reading yet
+    proba = np.zeros((n, 3))
+    proba[np.arange(n), np.maximum(states, 0)] = 1.0
+    ep2 = episode.with_monitor(states, proba, names, source="packaged", monitor_agreement=0.9)
+    assert ep2.has_monitor and not episode.has_monitor and ep2.meta["version"] == 2
+    back = Episode.load(ep2.save(tmp_path / "m.npz"))
+    np.testing.assert_array_equal(back["monitor_state"], states)
+    assert back["monitor_proba"].dtype == np.float32 and back["monitor_proba"].shape == (n, 3)
+    assert back.meta["monitor"]["states"] == names
+    assert back.meta["monitor"]["monitor_agreement"] == 0.9
+    # a version-1 file (before the monitor track) still loads
+    v1 = Episode({**episode.meta, "version": 1}, dict(episode.arrays))
+    old = Episode.load(v1.save(tmp_path / "v1.npz"))
+    assert old.meta["version"] == 1 and not old.has_monitor
+    # a track of the wrong length, bad indices, or half a track are refused
+    with pytest.raises(DataFormatError, match="monitor_state"):
+        episode.with_monitor(states[:-1], proba[:-1], names)
+    with pytest.raises(DataFormatError, match="indices"):
+        episode.with_monitor(np.full(n, 5), proba, names)
+    half = Episode({**episode.meta, "monitor": {"states": names}}, {**episode.arrays})
+    half.arrays["monitor_state"] = states.astype(np.int8)
+    with pytest.raises(DataFormatError, match="monitor track needs"):
+        half.validate()
+    v3 = Episode({**episode.meta, "version": 3}, dict(episode.arrays))
+    with pytest.raises(DataFormatError, match="expected version 1 or 2"):
+        Episode.load(v3.save(tmp_path / "v3.npz"))

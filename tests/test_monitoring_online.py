@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 from scipy.spatial.transform import Rotation
 
-from multipih.exceptions import ConfigError
+from multipih.exceptions import ConfigError, DataFormatError
 from multipih.monitoring import N_SIGNALS, ContactState, GMMMonitor, signals
 from multipih.monitoring.online import OnlineMonitor, OnlineMonitorConfig
 from multipih.sim.types import Observation
@@ -123,6 +123,14 @@ def test_in_loop_score_counts_agreement_stage_conflicts_and_cost(
     assert row["monitor_stage_conflict"] == pytest.approx(2 / 3)
     assert row["monitor_conflicts"] == "stage1:tilted=1;stage3:free=1"
     assert row["monitor_us_max"] >= row["monitor_us_median"] > 0.0
+    # the track goes into the episode file: one reading per step
+    assert score.states == [int(x) for x in (F, Ti, F, Ti, F, F)]
+    ep = SimpleNamespace(n_steps=6, with_monitor=lambda s, p, names, **info: (s, p, names, info))
+    s, p, names, info = score.attach(ep, source="packaged")
+    assert list(s) == score.states and p.shape == (6, 6) and "free" in names
+    assert info["source"] == "packaged" and info["monitor_scored_steps"] == 3
+    with pytest.raises(DataFormatError, match="one reading per recorded step"):
+        score.attach(SimpleNamespace(n_steps=7), source="x")
 
 
 def test_the_pipeline_refuses_a_missing_monitor(tmp_path: Path, capsys) -> None:

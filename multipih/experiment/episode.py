@@ -1,6 +1,7 @@
 """Episode files: everything of one episode, to replay it, view it and reproduce it.
 
-Format (``.npz``, compressed; version 1) — documented in ``docs/episode.md``:
+Format (``.npz``, compressed; version 2 — version 1 files load too) — documented in
+``docs/episode.md``:
 
 - ``meta``: a JSON string with ``format = "multipih.episode"``, ``version``, ``created``,
   ``package_version``, ``git_revision``, ``seed``, ``set`` (the spec as a dict), ``setup`` (scene,
@@ -17,6 +18,11 @@ Format (``.npz``, compressed; version 1) — documented in ``docs/episode.md``:
   ``gt_depth_m (N, n_pegs)``, ``gt_pos_h_p (N, 3)``, ``gt_rotvec_h_p (N, 3)`` (true peg frame in
   the true hole frame), ``gt_wrench_pbar (N, 6)`` (noise-free), ``contact_count (N,)``,
   ``contact_pos (N, K, 3)`` and ``contact_force (N, K, 3)`` (the K largest contacts, float32).
+- version 2, optional: the in-loop contact-state monitor's track (:meth:`Episode.with_monitor`),
+  ``monitor_state (N,)`` (int8, an index into ``meta["monitor"]["states"]``) and
+  ``monitor_proba (N, n_states)`` (float32, the posterior), with ``meta["monitor"]``: the state
+  names, where the monitor came from and its scores in the episode (agreement with the true
+  label, steps outside the strategy's stage, cost per step). A file without them had no monitor.
 """
 
 from __future__ import annotations
@@ -38,7 +44,9 @@ from multipih.sim import Observation, Outcome, Sim
 from multipih.sim._floats import quat_from_matrix_f, so3_log_f
 
 FORMAT = "multipih.episode"
-VERSION = 1
+VERSION = 2
+#: the versions :meth:`Episode.load` reads (1: no monitor track)
+READABLE_VERSIONS = (1, 2)
 MAX_CONTACTS = 16
 
 #: what reading a damaged .npz raises: a cut or foreign zip, damaged deflate data (zlib.error),
@@ -72,6 +80,9 @@ ARRAYS: dict[str, tuple[int | str, ...]] = {
     "contact_force": ("N", MAX_CONTACTS, 3),
 }
 
+
+#: version 2's optional monitor track (:meth:`Episode.with_monitor`)
+MONITOR_ARRAYS = ("monitor_state", "monitor_proba")
 
 #: the float64 arrays of a step, in the order of the recorder's one row per step
 _FLOAT_ROW = (
@@ -188,8 +199,11 @@ class Episode:
                 f"{p}: expected format {FORMAT!r}, "
                 f"got {meta.get('format') if isinstance(meta, dict) else meta!r}"
             )
-        if meta.get("version") != VERSION:
-            raise DataFormatError(f"{p}: expected version {VERSION}, got {meta.get('version')!r}")
+        if meta.get("version") not in READABLE_VERSIONS:
+            raise DataFormatError(
+                f"{p}: expected version {' or '.join(map(str, READABLE_VERSIONS))}, "
+                f"got {meta.get('version')!r}"
+            )
         ep = cls(meta, arrays)
         ep.validate(str(p))
         return ep
@@ -212,6 +226,57 @@ class Episode:
         for key in ("outcome", "stages", "events", "stage_names", "substate_names", "mjcf", "seed"):
             if key not in self.meta:
                 raise DataFormatError(f"{source}: meta has no {key!r}")
+        has = [k for k in MONITOR_ARRAYS if k in self.arrays]
+        if has:
+            mon = self.meta.get("monitor")
+            states = mon.get("states") if isinstance(mon, dict) else None
+            if len(has) != len(MONITOR_ARRAYS) or not isinstance(states, list) or not states:
+                raise DataFormatError(
+                    f"{source}: a monitor track needs {list(MONITOR_ARRAYS)} and meta "
+                    f"'monitor' with its 'states', got arrays {has} and meta {mon!r}"
+                )
+            want_s, want_p = (n,), (n, len(states))
+            if self.arrays["monitor_state"].shape != want_s:
+                raise DataFormatError(
+                    f"{source}: array 'monitor_state': expected shape {want_s}, "
+                    f"got {self.arrays['monitor_state'].shape}"
+                )
+            if self.arrays["monitor_proba"].shape != want_p:
+                raise DataFormatError(
+                    f"{source}: array 'monitor_proba': expected shape {want_p}, "
+                    f"got {self.arrays['monitor_proba'].shape}"
+                )
+            st = self.arrays["monitor_state"]
+            if st.size and (int(st.min()) < -1 or int(st.max()) >= len(states)):
+                raise DataFormatError(
+                    f"{source}: array 'monitor_state': expected indices in [-1, "
+                    f"{len(states) - 1}], got [{int(st.min())}, {int(st.max())}]"
+                )
+
+    @property
+    def has_monitor(self) -> bool:
+        return "monitor_state" in self.arrays
+
+    def with_monitor(
+        self,
+        states: np.ndarray,
+        proba: np.ndarray,
+        state_names: list[str],
+        **info: Any,
+    ) -> Episode:
+        """This episode with the in-loop monitor's track (one reading per control step: the
+        state index, −1 for none, and the posterior over ``state_names``); ``info`` goes into
+        ``meta["monitor"]`` beside the names (source, scores). Validated."""
+        meta = {**self.meta, "version": VERSION, "monitor": {"states": list(state_names)}}
+        meta["monitor"].update(to_jsonable(info))
+        arrays = {
+            **self.arrays,
+            "monitor_state": np.asarray(states, dtype=np.int8).reshape(-1),
+            "monitor_proba": np.asarray(proba, dtype=np.float32),
+        }
+        ep = Episode(meta, arrays)
+        ep.validate("monitor track")
+        return ep
 
 
 class EpisodeRecorder:
@@ -396,6 +461,8 @@ def episode_files(path: str | Path) -> list[Path]:
 __all__ = [
     "ARRAYS",
     "FORMAT",
+    "MONITOR_ARRAYS",
+    "READABLE_VERSIONS",
     "READ_ERRORS",
     "VERSION",
     "Episode",

@@ -29,6 +29,7 @@ from typing import Any
 
 import numpy as np
 
+from multipih.exceptions import DataFormatError
 from multipih.experiment.episode import git_revision
 from multipih.experiment.options import (
     add_sets_argument,
@@ -206,11 +207,16 @@ class InLoopScore:
         self.us: list[float] = []
         self.scored = self.agree = self.conflict = 0
         self.conflicts: dict[str, int] = {}
+        #: the track, one reading per step (for the episode file: :meth:`attach`)
+        self.states: list[int] = []
+        self.probas: list[np.ndarray] = []
 
     def __call__(self, obs: Observation, strategy: Any) -> None:
         t0 = time.perf_counter()
         reading = self.monitor.update(obs)
         self.us.append((time.perf_counter() - t0) * 1e6)
+        self.states.append(int(reading.state))
+        self.probas.append(np.asarray(reading.proba, dtype=np.float32))
         self.k += 1
         if self.k % self.every:
             return
@@ -223,6 +229,20 @@ class InLoopScore:
             self.conflict += 1
             key = f"{strategy.stage.value}:{name}"
             self.conflicts[key] = self.conflicts.get(key, 0) + 1
+
+    def attach(self, episode: Any, source: str) -> Any:
+        """The episode with this monitor's track (format version 2; one reading per recorded
+        step: the hook runs once per step, as the recorder) and its scores in the meta."""
+        n = episode.n_steps
+        if len(self.states) != n:
+            raise DataFormatError(
+                f"monitor track: expected one reading per recorded step ({n}), "
+                f"got {len(self.states)}"
+            )
+        proba = np.stack(self.probas) if self.probas else np.zeros((0, len(STATE_NAMES)))
+        return episode.with_monitor(
+            np.asarray(self.states), proba, list(STATE_NAMES), source=source, **self.row()
+        )
 
     def row(self) -> dict[str, Any]:
         us = np.asarray(self.us) if self.us else np.full(1, np.nan)

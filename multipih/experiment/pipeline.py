@@ -307,6 +307,8 @@ def pipeline_trial(spec: dict[str, Any]) -> dict[str, Any]:
     if score is not None:
         row.update(score.row())
     if ep is not None:
+        if score is not None:  # the monitor's track in the episode file (format version 2)
+            ep = score.attach(ep, source=str(spec.get("monitor")))
         path = Path(spec["out"]) / "episodes" / f"{spec['id']}.npz"
         ep.save(path)
         row["episode_path"] = str(path)
