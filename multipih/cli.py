@@ -26,7 +26,7 @@ EXPERIMENTS = (
     "robustness",
 )
 # modules multipih.<name>_cli with add_arguments / run, if present
-COMMANDS = ("demo", "view", "teach")
+COMMANDS = ("demo", "view", "teach", "rl")
 
 
 def _validate_sim(args: argparse.Namespace) -> int:

@@ -5,7 +5,9 @@ from __future__ import annotations
 
 import importlib.util
 import json
+import os
 import shlex
+import subprocess
 import sys
 from pathlib import Path
 from types import ModuleType
@@ -110,6 +112,11 @@ def test_dry_run_lists_every_step_and_each_command_parses(
     assert (ROOT / skills.estimation).resolve() == (out / "estimation").resolve()
     (vs,) = parsed["validate-sim"]
     assert vs.drives == (["wrist"] if quick else ["ur5e", "wrist"])
+    (mon,) = parsed["monitoring"]
+    (seg,) = parsed["segmentation"]
+    assert mon.sets == seg.sets == sets
+    assert mon.episodes == (3 if quick else 20) and not mon.evaluate_only
+    assert seg.demos is None  # the committed demonstrations
 
 
 def test_the_default_commands_are_the_documented_ones(
@@ -128,6 +135,9 @@ def test_the_default_commands_are_the_documented_ones(
         "multipih experiment estimation --sets Q1 --trials 180 --out results/estimation/Q1 "
         "--drive ur5e --processes 1",
         "python experiments/validate_all.py --out results/validate-sim",
+        "multipih experiment monitoring --sets Q1 Q2 Q3 --episodes 20 --out results/monitoring "
+        "--processes 2",
+        "multipih experiment segmentation --sets Q1 Q2 Q3 --out results/segmentation",
     ):
         assert f"  $ {cmd}\n" in text, cmd
     assert not no_runs
@@ -244,3 +254,23 @@ def test_resume_refuses_another_revision_other_arguments_a_dirty_tree_and_foreig
         reproduce.main([*argv, "--resume"])
     with pytest.raises(SystemExit, match="expected one of them, got both"):
         reproduce.main([*argv, "--resume", "--replace"])
+
+
+def test_commands_import_this_checkout() -> None:
+    # a worktree's reproduction must run the worktree's code, not the editable install's
+    env = reproduce.command_env({"PYTHONPATH": "/elsewhere", "OMP_NUM_THREADS": "2"})
+    assert env["PYTHONPATH"].split(os.pathsep) == [str(reproduce.ROOT), "/elsewhere"]
+    assert env["OMP_NUM_THREADS"] == "2" and env["MKL_NUM_THREADS"] == "1"
+    assert reproduce.command_env({})["PYTHONPATH"] == str(reproduce.ROOT)
+    code = (
+        "import multipih, pathlib; print(pathlib.Path(multipih.__file__).resolve().parent.parent)"
+    )
+    res = subprocess.run(
+        [sys.executable, "-c", code],
+        cwd="/",
+        env=reproduce.command_env(),
+        capture_output=True,
+        text=True,
+        check=True,
+    )
+    assert Path(res.stdout.strip()) == reproduce.ROOT.resolve()
