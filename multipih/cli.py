@@ -2,7 +2,7 @@
 
 Subcommands: ``validate-sim``, ``generate-models``, ``experiment <name>`` (each experiment module
 ``multipih.experiment.<name>`` provides ``add_arguments(parser)`` and ``run(args) -> int``),
-and the commands later issues add (``demo``, ``view``).
+and the commands later issues add (``demo``, ``view``, ``teach``).
 """
 
 from __future__ import annotations
@@ -26,7 +26,7 @@ EXPERIMENTS = (
     "robustness",
 )
 # modules multipih.<name>_cli with add_arguments / run, if present
-COMMANDS = ("demo", "view", "rl")
+COMMANDS = ("demo", "view", "teach", "rl")
 
 
 def _validate_sim(args: argparse.Namespace) -> int:

@@ -75,6 +75,27 @@ def start_server(
     return srv
 
 
+def run_javascript(server: viser.ViserServer, source: str) -> None:
+    """Run ``source`` in every browser of ``server``, now and when one connects later, and in
+    its scene recordings (the HTML export).
+
+    viser 1.1.1 has no public call for this; its ``RunJavascriptMessage`` (how it loads
+    plotly.js) does it, and is never culled from the server's message buffer: send a source
+    once per server, never per frame.
+    """
+    from viser import _messages
+
+    server._websock_server.queue_message(_messages.RunJavascriptMessage(source=source))
+
+
+def notify_all(
+    server: viser.ViserServer, title: str, body: str, *, color: str = "blue", seconds: float = 8.0
+) -> None:
+    """A notification in every connected browser (viser's notifications are per client)."""
+    for client in server.get_clients().values():
+        client.add_notification(title, body, color=color, auto_close_seconds=seconds)  # type: ignore[call-overload]
+
+
 def url_of(server: viser.ViserServer) -> str:
     host = server.get_host()
     shown = "127.0.0.1" if host in ("0.0.0.0", "") else host
@@ -88,6 +109,8 @@ __all__ = [
     "DEFAULT_PORT",
     "ViewerError",
     "check_bindable",
+    "notify_all",
+    "run_javascript",
     "start_server",
     "url_of",
 ]
