@@ -5,13 +5,18 @@ the set's supported range) and the nominal hole pose; the truth is drawn around 
 (θ = θ₀ ± 10°, out-of-plane ±2°, hole ±2 mm, ±3° yaw), the robot starts where the belief puts
 the tips. The UR5e cell with a noisy wrist sensor; prints progress, a summary (stage times, θ̂ vs
 the true θ, outcome), writes the episode file and says how to view it. With ``--json`` the last
-line is the result as JSON; the exit status is 0 on success.
+line is the result as JSON (valid JSON: a value that does not exist is null); the exit status is
+0 on success.
+
+A part of your own (``--set part.toml``) needs its skill: ``multipih commission --set part.toml
+--out DIR`` writes it, ``--skill DIR`` uses it (its μ*, GMM and θ₀). Without one the demo
+refuses: the spec's friction is a nominal value, not a calibrated μ* (``--mu`` gives one by hand
+and runs method A).
 """
 
 from __future__ import annotations
 
 import argparse
-import json
 import math
 import sys
 import time
@@ -21,7 +26,15 @@ from typing import Any
 
 import numpy as np
 
-from multipih.experiment.pipeline import PIPELINE_SIM, make_strategy, run_episode
+from multipih.experiment.options import json_text
+from multipih.experiment.pipeline import (
+    PIPELINE_SIM,
+    cell_belief,
+    make_strategy,
+    resolve_skill,
+    run_episode,
+)
+from multipih.experiment.skills import load_bundle
 from multipih.geometry import load_set
 from multipih.model import SceneConfig
 from multipih.scenario import draw_scenario
@@ -37,6 +50,18 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--out", default="out", help="folder for the episode file (default ./out)")
     p.add_argument(
         "--drive", default="ur5e", choices=["ur5e", "wrist"], help="robot drive (default ur5e)"
+    )
+    p.add_argument(
+        "--skill",
+        default=None,
+        metavar="DIR",
+        help="a skill bundle from `multipih commission` (default: the set's packaged skill)",
+    )
+    p.add_argument(
+        "--mu",
+        type=float,
+        default=None,
+        help="a calibrated μ* by hand (default: the skill's); without a skill: method A",
     )
     p.add_argument("--view", action="store_true", help="show the episode live in the web viewer")
     p.add_argument("--port", type=int, default=8080, help="viewer port with --view (default 8080)")
@@ -77,16 +102,23 @@ class _Progress:
 
 
 def run(args: argparse.Namespace) -> int:
-    from multipih._validate import check_seed, writable_dir
+    from multipih._validate import check_range, check_seed, writable_dir
 
     # the arguments first: nothing runs (minutes of episode) before a bad one is refused
     check_seed("--seed", args.seed)
     writable_dir("--out", args.out)
+    if args.mu is not None:
+        check_range("--mu", args.mu, 0.0, 2.0, lo_open=True, hi_open=True)
     peg_set = load_set(args.set)
+    bundle = load_bundle(args.skill) if args.skill else None
+    # no skill, no μ*: refused here, before the simulator is built
+    skill = resolve_skill(peg_set, bundle, args.mu)
     sim = Sim(peg_set, SceneConfig(drive=args.drive), PIPELINE_SIM, SensorConfig())
-    scn = draw_scenario(peg_set, np.random.default_rng(args.seed))
+    scn = draw_scenario(
+        peg_set, np.random.default_rng(args.seed), belief=cell_belief(peg_set, skill)
+    )
     dev = scn.truth
-    strategy = make_strategy(sim, seed=args.seed, belief=scn.belief)
+    strategy = make_strategy(sim, seed=args.seed, belief=scn.belief, skill=skill, mu=args.mu)
     print(
         f"multipih demo: {peg_set.name} ({peg_set.n_pegs} pegs, clearance "
         f"{peg_set.radial_clearance_mm:.3f} mm), {args.drive}, seed {args.seed}: "
@@ -153,7 +185,7 @@ def _print_json(row: dict[str, Any], path: Path | None, wall: float) -> None:
     """The result as one JSON line (``--json``)."""
     stages = {k: _finite(row[f"{k}_time_s"]) for k in ("stage1", "stage2", "stage3")}
     print(
-        json.dumps(
+        json_text(
             {
                 "success": bool(row["success"]),
                 "outcome": row["outcome"],
@@ -162,6 +194,7 @@ def _print_json(row: dict[str, Any], path: Path | None, wall: float) -> None:
                 "full_depth_t_s": _finite(row["full_depth_t_s"]),
                 "theta_true_deg": _finite(row["theta_true_deg"]),
                 "theta_est_deg": _finite(row["theta_est_deg"]),
+                "theta_err_deg": _finite(row.get("theta_err_deg", math.nan)),
                 "total_time_s": _finite(row["total_time_s"]),
                 "stage_times_s": stages,
                 "episode_path": str(path) if path else None,

@@ -161,12 +161,17 @@ class CellBelief:
         check_positive("start_gap_mm", self.start_gap_mm)
 
     @classmethod
-    def for_set(cls, peg_set: PegHoleSet, spread: TruthSpread | None = None) -> CellBelief:
+    def for_set(
+        cls,
+        peg_set: PegHoleSet,
+        spread: TruthSpread | None = None,
+        grasp_tilt_deg: float | None = None,
+    ) -> CellBelief:
         """The belief of a cell specified to ``spread`` (default: the honest protocol's), with
-        θ₀ = :func:`nominal_tilt_deg`."""
+        θ₀ = ``grasp_tilt_deg`` (a commissioned part's) or :func:`nominal_tilt_deg`."""
         s = spread or TruthSpread()
         return cls(
-            grasp_tilt_deg=nominal_tilt_deg(peg_set),
+            grasp_tilt_deg=nominal_tilt_deg(peg_set) if grasp_tilt_deg is None else grasp_tilt_deg,
             tilt_tol_deg=s.tilt_deg,
             out_of_plane_tol_deg=max(s.rot_x_deg, s.rot_z_deg),
             position_tol_mm=s.offset_mm,
@@ -300,3 +305,19 @@ def draw_scenario(
     belief = belief or CellBelief.for_set(peg_set, spread)
     truth = draw_truth(belief, spread, rng)
     return Scenario(belief, replace(truth, start_h_m=start_position_h_m(peg_set, belief)))
+
+
+def cell_friction(peg_set: PegHoleSet, seed: int, spread: float) -> float | None:
+    """The true friction of one simulated cell: the spec's nominal μ × U(1 − spread, 1 +
+    spread), drawn from ``seed`` (its own stream: nothing else's draws move); None for
+    ``spread = 0`` (the cell simulates the spec's μ, as every run before this option).
+
+    A real part's μ is not its handbook value: with a spread the calibrated μ* is the cell's,
+    and the spec's stays what the cell believes (the stage-1 search's prior).
+    """
+    check_range("friction spread", spread, 0.0, 0.5)
+    if spread == 0.0:
+        return None
+    rng = np.random.default_rng([int(seed), 0x6D75])  # "mu"
+    mu = peg_set.friction * float(rng.uniform(1.0 - spread, 1.0 + spread))
+    return float(min(max(mu, 0.01), 1.99))

@@ -40,7 +40,13 @@ from multipih.experiment.runner import (
     check_scheduler,
     run_trials,
 )
-from multipih.experiment.skills import load_skill, skill_available
+from multipih.experiment.skills import (
+    Skill,
+    load_bundle,
+    load_skill,
+    skill_available,
+    skill_digest,
+)
 from multipih.experiment.stage1 import (
     Stage1Criteria,
     add_spread_arguments,
@@ -49,7 +55,7 @@ from multipih.experiment.stage1 import (
 )
 from multipih.geometry import PegHoleSet, load_set
 from multipih.model import SceneConfig
-from multipih.scenario import CellBelief, TruthSpread, draw_scenario
+from multipih.scenario import CellBelief, TruthSpread, cell_friction, draw_scenario
 from multipih.sim import InitialDeviation, Observation, PoseIncrement, SensorConfig, Sim, SimConfig
 from multipih.strategy import Stage, StrategyConfig, ThreeStageStrategy
 
@@ -74,14 +80,23 @@ def make_strategy(
     mu: float | None = None,
     belief: CellBelief | None = None,
     search: str = "directed",
+    skill: Skill | None = None,
+    part: PegHoleSet | None = None,
 ) -> ThreeStageStrategy:
     """The strategy for a simulator's set, with the set's learned skill and calibrated μ*;
-    stage 1 searches with the belief's prior (default :meth:`CellBelief.for_set`)."""
+    stage 1 searches with the belief's prior (default :func:`cell_belief`).
+
+    The skill is ``skill`` (a bundle from ``multipih commission``, :func:`load_bundle`) or the
+    packaged one of the set's name. μ* is ``mu`` if given, else the skill's. Without either the
+    strategy refuses (:func:`resolve_skill`): the spec's friction is a nominal (handbook) value
+    — in the simulator it *is* the true μ, so using it as μ* would leak the truth. ``part``:
+    the nominal spec the cell knows (default the simulator's; a cell with a drawn true
+    friction, :func:`multipih.scenario.cell_friction`, simulates another μ).
+    """
     from dataclasses import replace
 
-    skill = load_skill(sim.peg_set.name) if skill_available(sim.peg_set.name) else None
-    if skill is not None:
-        _check_skill_part(sim.peg_set)
+    nominal: PegHoleSet = part or sim.peg_set
+    skill = resolve_skill(nominal, skill, mu)
     base = StrategyConfig()
     # the learned skill's Algorithm 1, with the strategy's entry press (the skill's config is
     # the paper's, without one: Table III starts from placed plates)
@@ -96,21 +111,76 @@ def make_strategy(
         # as in Table III: the strategy sets this from its gap
         contact_within_m=None,
     )
+    mu_star = mu if mu is not None else skill.mu  # type: ignore[union-attr]
     cfg = replace(
         base,
-        mu=mu if mu is not None else (skill.mu if skill else sim.peg_set.friction),
+        mu=mu_star,
         stage3=stage3,
         search=replace(base.search, pattern=search),
     )
-    belief = belief or CellBelief.for_set(sim.peg_set)
+    belief = belief or cell_belief(nominal, skill)
     return ThreeStageStrategy(
         cfg,
-        sim.peg_set,
+        nominal,
         sim.info,
         regressor=skill.regressor if skill else None,
         S=skill.S if skill else None,
-        prior=belief.stage1_prior(sim.peg_set),
+        prior=belief.stage1_prior(nominal),
     )
+
+
+def resolve_skill(
+    peg_set: PegHoleSet, skill: Skill | None = None, mu: float | None = None
+) -> Skill | None:
+    """The skill the strategy runs with: ``skill`` (checked against the part) or the packaged
+    skill of the set's name (checked likewise); None with an explicit ``mu`` (method A).
+
+    Raises:
+        ConfigError: the skill was learned on another part, or there is no skill and no μ*.
+    """
+    if skill is not None:
+        check_bundle_part(skill, peg_set)
+        return skill
+    if skill_available(peg_set.name):
+        _check_skill_part(peg_set)
+        return load_skill(peg_set.name)
+    if mu is None:
+        raise ConfigError(
+            f"set {peg_set.name!r}: no calibrated friction μ* for this part (no packaged skill "
+            "of that name and no --skill): the strategy does not take the spec's nominal "
+            f"friction ({peg_set.friction:g}) as μ*; run `multipih commission --set "
+            f"<part>.toml --out DIR` and pass --skill DIR"
+        )
+    return None
+
+
+def cell_belief(
+    peg_set: PegHoleSet, skill: Skill | None = None, spread: TruthSpread | None = None
+) -> CellBelief:
+    """The cell's belief: :meth:`CellBelief.for_set`, with θ₀ from a commissioned skill's
+    bundle when it has one (the packaged skills have none: the set's supported range)."""
+    th0 = skill.theta0_deg if skill is not None else None
+    return CellBelief.for_set(peg_set, spread, grasp_tilt_deg=th0)
+
+
+def check_bundle_part(skill: Skill, peg_set: PegHoleSet) -> None:
+    """A bundle's skill belongs to the part it was commissioned on: refuse another part."""
+    if skill.spec is None:
+        _check_skill_part(peg_set)
+        return
+    try:
+        learned = PegHoleSet.from_dict(dict(skill.spec), source="skill spec")
+    except Exception as exc:
+        raise ConfigError(
+            f"--skill: the bundle's spec of {skill.set_name!r} is invalid: {exc}"
+        ) from None
+    diff = [f for f in _SKILL_FIELDS if getattr(learned, f) != getattr(peg_set, f)]
+    if diff:
+        raise ConfigError(
+            f"--skill: the bundle was commissioned on part {learned.name!r}, and set "
+            f"{peg_set.name!r} differs from it in {', '.join(diff)}; commission this part "
+            "(`multipih commission`)"
+        )
 
 
 #: the spec fields a packaged skill was learned for (the chamfer is the experiment's choice:
@@ -142,7 +212,7 @@ def _check_skill_part(peg_set: PegHoleSet) -> None:
         raise ConfigError(
             f"set {peg_set.name!r}: the packaged skill of that name was learned on the packaged "
             f"{peg_set.name}, and this spec differs from it in {', '.join(diff)}; give the part "
-            "its own name (a new part has no skill yet: the strategy then runs method A)"
+            "its own name and commission it (`multipih commission`)"
         )
 
 
@@ -238,16 +308,21 @@ def _failed_stage(strategy: ThreeStageStrategy) -> str:
 
 # -- the experiment ------------------------------------------------------------------------------
 
-_SIMS: dict[tuple[str, str, float | None], Sim] = {}
+_SIMS: dict[tuple[str, str, float | None, float | None], Sim] = {}
 
 
-def _sim(set_name: str, drive: str, chamfer_mm: float | None = None) -> Sim:
-    key = (set_name, drive, chamfer_mm)
+def _sim(
+    set_name: str, drive: str, chamfer_mm: float | None = None, true_mu: float | None = None
+) -> Sim:
+    """The simulated cell (cached): the set, optionally with its true friction ``true_mu``."""
+    key = (set_name, drive, chamfer_mm, true_mu)
     if key not in _SIMS:
         _SIMS.clear()
         peg_set = load_set(set_name)
         if chamfer_mm is not None:
             peg_set = peg_set.replace(chamfer_mm=float(chamfer_mm))
+        if true_mu is not None:
+            peg_set = peg_set.replace(friction=float(true_mu))
         _SIMS[key] = Sim(
             peg_set,
             SceneConfig(drive=drive),
@@ -258,12 +333,21 @@ def _sim(set_name: str, drive: str, chamfer_mm: float | None = None) -> Sim:
 
 
 def pipeline_trial(spec: dict[str, Any]) -> dict[str, Any]:
-    sim = _sim(spec["set"], spec["drive"], spec.get("chamfer_mm"))
+    sim = _sim(spec["set"], spec["drive"], spec.get("chamfer_mm"), spec.get("true_mu"))
+    part = _nominal_part(spec)
     rng = np.random.default_rng(spec["seed"])
     spread = TruthSpread(**spec["spread"]) if "spread" in spec else TruthSpread()
-    scn = draw_scenario(sim.peg_set, rng, spread)
+    skill = load_bundle(spec["skill"]) if spec.get("skill") else None
+    # (a packaged skill has no θ₀ of its own: the default belief, as before bundles)
+    belief = cell_belief(part, skill, spread) if skill is not None else None
+    scn = draw_scenario(part, rng, spread, belief=belief)
     strategy = make_strategy(
-        sim, seed=int(spec["seed"]), belief=scn.belief, search=spec.get("search", "directed")
+        sim,
+        seed=int(spec["seed"]),
+        belief=scn.belief,
+        search=spec.get("search", "directed"),
+        skill=skill,
+        part=part,
     )
     # score every stage-1 declaration against the truth (the strategy never sees this)
     declarations: list[dict[str, Any]] = []
@@ -311,6 +395,14 @@ def pipeline_trial(spec: dict[str, Any]) -> dict[str, Any]:
         ep.save(path)
         row["episode_path"] = str(path)
     return row
+
+
+def _nominal_part(spec: dict[str, Any]) -> PegHoleSet:
+    """The spec the cell knows (its nominal friction), with the run's chamfer."""
+    part = load_set(spec["set"])
+    if spec.get("chamfer_mm") is not None:
+        part = part.replace(chamfer_mm=float(spec["chamfer_mm"]))
+    return part
 
 
 def _in_loop_monitor(sim: Sim, monitor: str | None) -> Any:
@@ -385,13 +477,33 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
         "monitor file from `multipih experiment monitoring`, or none for the set's packaged one "
         "(default: no monitor)",
     )
+    p.add_argument(
+        "--skill",
+        default=None,
+        metavar="DIR",
+        help="a skill bundle from `multipih commission` for the one set of --sets "
+        "(default: the set's packaged skill)",
+    )
+    add_friction_spread_argument(p)
     add_spread_arguments(p)
     add_force_new_argument(p)
     add_scheduler_argument(p)
 
 
+def add_friction_spread_argument(p: argparse.ArgumentParser) -> None:
+    """``--friction-spread F``: the cell's true μ drawn around the spec's nominal one."""
+    p.add_argument(
+        "--friction-spread",
+        type=float,
+        default=0.0,
+        metavar="F",
+        help="simulate a cell whose true friction is the spec's nominal μ × U(1 − F, 1 + F), "
+        "drawn once per set from --seed (default 0: the spec's μ)",
+    )
+
+
 def run(args: argparse.Namespace) -> int:
-    from multipih._validate import check_int_min, check_nonneg, check_seed
+    from multipih._validate import check_int_min, check_nonneg, check_range, check_seed
 
     # refuse bad arguments before anything runs
     check_int_min("--trials", args.trials, 1)
@@ -401,8 +513,17 @@ def run(args: argparse.Namespace) -> int:
     if args.chamfer_mm is not None:
         check_nonneg("--chamfer-mm", args.chamfer_mm)
     args.sets = check_sets("--sets", args.sets)
+    skill_dir = getattr(args, "skill", None)
+    if skill_dir and len(args.sets) != 1:
+        raise ConfigError(f"--skill: expected one set in --sets, got {len(args.sets)}")
+    bundle = load_bundle(skill_dir) if skill_dir else None
+    f_spread = float(getattr(args, "friction_spread", 0.0))
+    check_range("--friction-spread", f_spread, 0.0, 0.5)
+    true_mu: dict[str, float | None] = {}
     for s in args.sets:
-        load_set(s)  # a bad spec file is refused now, not in every worker
+        ps = load_set(s)  # a bad spec file is refused now, not in every worker
+        resolve_skill(ps, bundle)  # and a part without a skill (no μ*) too
+        true_mu[s] = cell_friction(ps, args.seed, f_spread)
     out = Path(args.out)
     spread = spread_from_args(args)
     monitor = check_monitor("--monitor", getattr(args, "monitor", None), args.sets)
@@ -419,6 +540,8 @@ def run(args: argparse.Namespace) -> int:
             "search": args.search,
             "monitor": monitor,
             "out": str(out),
+            **({"skill": str(Path(skill_dir).resolve())} if skill_dir else {}),
+            **({"true_mu": true_mu[s]} if true_mu[s] is not None else {}),
         }
         for i in range(args.trials)  # trial-major: an interrupted run covers every set
         for s in args.sets
@@ -435,6 +558,11 @@ def run(args: argparse.Namespace) -> int:
     }
     if monitor:  # (absent when off: folders made before the option resume as they were)
         settings["monitor"] = monitor
+    if bundle is not None and skill_dir:  # likewise: the bundle's content, not only its path
+        settings["skill"] = {"path": str(Path(skill_dir).resolve()), **skill_digest(skill_dir)}
+    if f_spread:
+        settings["friction_spread"] = f_spread
+        settings["true_mu"] = true_mu
     rows = run_trials(
         pipeline_trial,
         specs,

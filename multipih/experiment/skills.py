@@ -5,6 +5,11 @@
 compliant set S, the insertion controller's parameters and where they came from. Written by
 ``experiments/make_skills.py``; read by the strategy so that ``multipih demo`` works on a fresh
 install without re-running the calibration and the demonstrations.
+
+A **skill bundle** is the same pair of files in a folder of its own, written by ``multipih
+commission`` for a new part (:func:`load_bundle`): its JSON also holds the part's spec (a bundle
+is refused for a part that differs from it), the supported tilt range and the θ₀ to use, and the
+provenance (versions, revision, seeds, the validation run's success rate).
 """
 
 from __future__ import annotations
@@ -33,6 +38,12 @@ class Skill:
     S: np.ndarray
     insertion_config: InsertionConfig
     provenance: dict[str, Any]
+    #: the part the skill was learned on (``PegHoleSet.to_dict``); None for the packaged skills
+    #: (their part is the packaged spec of the same name)
+    spec: dict[str, Any] | None = None
+    #: the grasp tilt range stage 2 supports on that part, and θ₀ [deg]; None: the defaults
+    theta_range_deg: tuple[float, float] | None = None
+    theta0_deg: float | None = None
 
 
 def skill_paths(set_name: str, root: Path = SKILLS) -> tuple[Path, Path]:
@@ -66,14 +77,59 @@ def load_skill(set_name: str, root: Path = SKILLS) -> Skill:
     if meta.get("format") != FORMAT:
         raise DataFormatError(f"{js}: expected format {FORMAT!r}, got {meta.get('format')!r}")
     model = GaussianMixtureModel.load(npz)
+    try:
+        mu = float(meta["mu"])
+    except (KeyError, TypeError, ValueError):
+        raise DataFormatError(
+            f"{js}: expected a number under 'mu' (μ*), got {meta.get('mu')!r}"
+        ) from None
+    if not 0.0 < mu < 2.0:
+        raise DataFormatError(f"{js}: expected μ* in (0, 2), got {mu!r}")
+    rng = meta.get("theta_range_deg")
+    th0 = meta.get("theta0_deg")
     return Skill(
         set_name=set_name,
-        mu=float(meta["mu"]),
+        mu=mu,
         regressor=GMR(model, in_idx=(0, 1, 2), out_idx=(3,)),
         S=np.asarray(meta["S"], dtype=np.intp),
         insertion_config=_insertion_from_dict(meta.get("insertion", {})),
         provenance=dict(meta.get("provenance", {})),
+        spec=meta.get("spec"),
+        theta_range_deg=(float(rng[0]), float(rng[1])) if rng is not None else None,
+        theta0_deg=float(th0) if th0 is not None else None,
     )
+
+
+def load_bundle(folder: str | Path) -> Skill:
+    """The skill of a bundle folder written by ``multipih commission`` (``--skill DIR``).
+
+    Raises:
+        DataFormatError: the folder holds no skill, or more than one.
+    """
+    root = Path(folder)
+    if not root.is_dir():
+        raise DataFormatError(
+            f"--skill: expected a skill bundle folder (from `multipih commission`), got "
+            f"{str(root)!r}"
+        )
+    names = []
+    for js in sorted(root.glob("*.json")):
+        try:
+            meta = json.loads(js.read_text(encoding="utf-8"))
+        except (json.JSONDecodeError, UnicodeDecodeError):
+            continue
+        if (
+            isinstance(meta, dict)
+            and meta.get("format") == FORMAT
+            and js.with_suffix(".npz").is_file()
+        ):
+            names.append(js.stem)
+    if len(names) != 1:
+        raise DataFormatError(
+            f"--skill: expected one skill (<set>.json with format {FORMAT!r} and <set>.npz) in "
+            f"{str(root)!r}, got {len(names)}{': ' + ', '.join(names) if names else ''}"
+        )
+    return load_skill(names[0], root)
 
 
 def save_skill(
@@ -85,8 +141,12 @@ def save_skill(
     insertion: InsertionConfig,
     provenance: dict[str, Any],
     root: Path = SKILLS,
+    spec: dict[str, Any] | None = None,
+    theta_range_deg: tuple[float, float] | None = None,
+    theta0_deg: float | None = None,
 ) -> tuple[Path, Path]:
     from multipih.experiment.episode import to_jsonable
+    from multipih.experiment.options import json_text
 
     root.mkdir(parents=True, exist_ok=True)
     npz, js = skill_paths(set_name, root)
@@ -100,5 +160,24 @@ def save_skill(
         "insertion": to_jsonable(asdict(insertion)),
         "provenance": to_jsonable(provenance),
     }
-    js.write_text(json.dumps(meta, indent=1, sort_keys=True) + "\n", encoding="utf-8")
+    # (absent for the packaged skills: their files stay as they were written)
+    if spec is not None:
+        meta["spec"] = to_jsonable(spec)
+    if theta_range_deg is not None:
+        meta["theta_range_deg"] = [float(v) for v in theta_range_deg]
+    if theta0_deg is not None:
+        meta["theta0_deg"] = float(theta0_deg)
+    js.write_text(json_text(meta, indent=1, sort_keys=True) + "\n", encoding="utf-8")
     return npz, js
+
+
+def skill_digest(folder: str | Path) -> dict[str, str]:
+    """SHA-256 digests (16 hex digits) of a bundle's files: a run's settings hold them, so a
+    resume with a re-commissioned bundle in the same folder is refused."""
+    import hashlib
+
+    out = {}
+    for f in sorted(Path(folder).glob("*")):
+        if f.suffix in (".json", ".npz") and f.is_file():
+            out[f.name] = hashlib.sha256(f.read_bytes()).hexdigest()[:16]
+    return out
