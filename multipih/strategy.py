@@ -242,6 +242,47 @@ class StrategyConfig:
             check_positive(name, getattr(self, name))
 
 
+def check_fits_part(
+    config: StrategyConfig, peg_set: PegHoleSet, contact_within_m: float | None = None
+) -> None:
+    """Refuse a part whose size the strategy's fixed lengths do not fit (docs/constants.md).
+
+    The fixed lengths were tuned on Q1–Q3; those that are not derived from the spec are checked
+    against it here (every packaged set passes; a test keeps it so).
+
+    Raises:
+        ConfigError: naming the constant, what the part needs and what it is.
+    """
+    R = peg_set.hole_radius_m
+    if abs(config.entry_offset_m) > 0.5 * R:
+        raise ConfigError(
+            f"entry_offset_m: expected |value| <= half the hole radius ({0.5 * R * 1e3:.3f} mm "
+            f"for set {peg_set.name!r}: the tilted tip's low edge must still drop into its "
+            f"hole), got {config.entry_offset_m * 1e3:.3f} mm"
+        )
+    l = peg_set.peg_length_m
+    if contact_within_m is not None and contact_within_m > 0.5 * l:
+        raise ConfigError(
+            f"stage3.contact_within_m: expected the stage-3 contact window (return gap + the "
+            f"layout's tilt allowance + 1 mm) <= half the peg length ({0.5 * l * 1e3:.2f} mm for "
+            f"set {peg_set.name!r}), got {contact_within_m * 1e3:.2f} mm: a wide layout with "
+            "short pegs; lower return_tilt_margin_deg"
+        )
+    slide = config.stage3.slide_after_m
+    if slide >= l:
+        raise ConfigError(
+            f"stage3.slide_after_m: expected a value < the peg length ({l * 1e3:.2f} mm for set "
+            f"{peg_set.name!r}), got {slide * 1e3:.2f} mm"
+        )
+    drop = 2.0 * peg_set.peg_radius_m * math.sin(math.radians(config.entry_tilt_deg))
+    if drop > config.lift_clearance_m:
+        raise ConfigError(
+            f"lift_clearance_m: expected >= the entry tilt's drop across a peg, d·sin(entry "
+            f"tilt) = {drop * 1e3:.2f} mm for set {peg_set.name!r}, got "
+            f"{config.lift_clearance_m * 1e3:.2f} mm"
+        )
+
+
 class ThreeStageStrategy(Controller):
     """Runs the three stages on measurements only.
 
@@ -306,6 +347,7 @@ class ThreeStageStrategy(Controller):
             margin = math.radians(c.return_tilt_margin_deg)
             within = c.return_gap_m + 2.0 * self._inner_extent_m * math.sin(margin) + 1e-3
             s3 = replace(s3, contact_within_m=within)
+        check_fits_part(c, self.peg_set, s3.contact_within_m)
         self._stage3 = InsertionController(s3, self._regressor, self._S)
         self._completion = (
             CompletionDetector(c.completion, self.info.T_world_h, c.dt_s)

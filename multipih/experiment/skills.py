@@ -172,12 +172,25 @@ def save_skill(
 
 
 def skill_digest(folder: str | Path) -> dict[str, str]:
-    """SHA-256 digests (16 hex digits) of a bundle's files: a run's settings hold them, so a
-    resume with a re-commissioned bundle in the same folder is refused."""
+    """SHA-256 digests (16 hex digits) of what a bundle's skill is — its GMM file and its JSON
+    without the provenance (which the validation stamps afterwards): a run's settings hold them,
+    so a resume with a re-commissioned bundle in the same folder is refused."""
     import hashlib
 
     out = {}
     for f in sorted(Path(folder).glob("*")):
-        if f.suffix in (".json", ".npz") and f.is_file():
+        if not f.is_file():
+            continue
+        if f.suffix == ".npz":
             out[f.name] = hashlib.sha256(f.read_bytes()).hexdigest()[:16]
+        elif f.suffix == ".json":
+            try:
+                meta = json.loads(f.read_text(encoding="utf-8"))
+            except (json.JSONDecodeError, UnicodeDecodeError):
+                continue
+            if not isinstance(meta, dict) or meta.get("format") != FORMAT:
+                continue
+            meta.pop("provenance", None)
+            text = json.dumps(meta, sort_keys=True)
+            out[f.name] = hashlib.sha256(text.encode("utf-8")).hexdigest()[:16]
     return out

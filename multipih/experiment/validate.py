@@ -36,7 +36,7 @@ import numpy as np
 from multipih.control.admittance import AdmittanceController, force_tracking_config
 from multipih.geometry import PegHoleSet, equivalent_plane
 from multipih.geometry.transforms import inv_T
-from multipih.model import SceneConfig
+from multipih.model import PhysicsOptions, SceneConfig
 from multipih.model import scene as sc
 from multipih.sim import InitialDeviation, Observation, PoseIncrement, SensorConfig, Sim, SimConfig
 
@@ -197,11 +197,17 @@ def _contact_wrench_pbar(sim: Sim) -> np.ndarray:
     return np.concatenate([R.T @ total_f, R.T @ total_m])
 
 
-def validate(peg_set: PegHoleSet, drive: str = "ur5e", n_segments: int = 24) -> ValidationReport:
-    """Run every check; returns the report (``report.passed``)."""
+def validate(
+    peg_set: PegHoleSet,
+    drive: str = "ur5e",
+    n_segments: int = 24,
+    physics: PhysicsOptions | None = None,
+) -> ValidationReport:
+    """Run every check; returns the report (``report.passed``). ``physics``: the options to
+    judge (default: the part's own, :meth:`PhysicsOptions.for_set`)."""
     sim = Sim(
         peg_set,
-        SceneConfig(drive=drive, n_segments=n_segments),
+        SceneConfig(drive=drive, n_segments=n_segments, physics=physics),
         SimConfig(time_limit_s=1e6, force_limit_n=200.0),
         SensorConfig.ideal(),
     )
@@ -393,6 +399,10 @@ def validate(peg_set: PegHoleSet, drive: str = "ur5e", n_segments: int = 24) -> 
             "jacobian_error": jac_err,
             "steps_per_s": sps,
             "real_time_factor": sps * dt,
+            # the part's physics (PhysicsOptions.for_set): what a finer step costs shows here
+            "physics_timestep_s": sim.model.opt.timestep,
+            "solref_timeconst_s": float(sim.setup.scene.physics_options.solref_timeconst_s),
+            "solimp_width_m": float(sim.setup.scene.physics_options.solimp_width_m),
         }
     )
     return rep

@@ -10,15 +10,39 @@ Measured (``../shared/SIMNOTES.md`` and ``multipih validate-sim``):
 - ``margin`` must stay 0 (it is an activation distance summed over both geoms and blocks
   insertion), the friction cone elliptic (pyramidal biases friction and chatters).
 - A 2 ms step with solref 0.004 stays smooth and is twice as fast as 1 ms with 0.002.
+
+**Options that follow the part** (:meth:`PhysicsOptions.for_set`, what a scene uses unless it is
+given options): the settings above were tuned on 0.03 mm radial clearance, and are kept exactly
+for every part at or above it (Q1–Q3, THT4: bit-identical). Below it, validate-sim's penetration
+limit (clearance / 3) shrinks with the clearance while the contact forces do not, so the contact
+is made stiffer in proportion: the impedance ramp's width and the solref time constant scale with
+c / 0.03 mm (the steady penetration under a given force scales with the time constant squared
+and the ramp width), and the physics step shrinks to keep the time constant ≥ 2 steps (MuJoCo's
+stability rule) at a whole number of steps per 2 ms control period. That costs physics time: 1 ms
+steps (2 per control period) at c ≥ 0.015 mm, 0.5 ms (4) down to 0.01 mm — measured in
+docs/sets.md ("Physics that follows the part").
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import mujoco
 
 from multipih._validate import check_positive, check_range
+
+if TYPE_CHECKING:
+    from multipih.geometry import PegHoleSet
+
+#: the radial clearance the default options were tuned on [mm]; at or above it they apply as
+#: they are
+REFERENCE_CLEARANCE_MM = 0.03
+#: the control period the physics step must divide [s] (SimConfig.control_period_s)
+CONTROL_PERIOD_S = 0.002
+#: physics steps per control period the finer options may use
+_SUBSTEPS = (1, 2, 4, 5, 8, 10)
 
 
 @dataclass(frozen=True)
@@ -68,6 +92,33 @@ class PhysicsOptions:
             from multipih.exceptions import ConfigError
 
             raise ConfigError(f"condim: expected one of 1, 3, 4, 6, got {self.condim!r}")
+
+    @classmethod
+    def for_set(cls, peg_set: PegHoleSet) -> PhysicsOptions:
+        """The options for a part: the defaults at or above :data:`REFERENCE_CLEARANCE_MM` of
+        radial clearance (Q1–Q3 and THT4 get them exactly), stiffer contact and a finer step
+        below it (module docstring)."""
+        return cls.for_clearance_mm(peg_set.radial_clearance_mm)
+
+    @classmethod
+    def for_clearance_mm(cls, clearance_mm: float) -> PhysicsOptions:
+        """:meth:`for_set` from the radial clearance alone [mm]."""
+        base = cls()
+        c = check_positive("clearance_mm", clearance_mm)
+        # (Q1's 14.01 − 13.95 is 0.0299999… in floating point: a µm-fraction tolerance)
+        if c >= REFERENCE_CLEARANCE_MM - 1e-6:
+            return base
+        ratio = math.sqrt(c / REFERENCE_CLEARANCE_MM)
+        timeconst = base.solref_timeconst_s * ratio
+        # whole steps per control period, at least 2 per time constant, and a step the MJCF
+        # text writes exactly (2, 1, 0.5, 0.4, 0.25, 0.2 ms)
+        need = math.ceil(2.0 * CONTROL_PERIOD_S / timeconst - 1e-9)
+        n_sub = next((n for n in _SUBSTEPS if n >= need), _SUBSTEPS[-1])
+        return cls(
+            timestep_s=CONTROL_PERIOD_S / n_sub,
+            solref_timeconst_s=timeconst,
+            solimp_width_m=base.solimp_width_m * ratio,
+        )
 
     @property
     def solref(self) -> tuple[float, float]:

@@ -20,7 +20,7 @@ quadtree cover the board's top face outside the rings (:func:`board_tiles`), the
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, replace
 
 import mujoco
 import numpy as np
@@ -59,7 +59,9 @@ class SceneConfig:
             6-DoF Cartesian servo, for fast sweeps).
         n_segments: boxes per hole ring.
         ring_thickness_mm: radial thickness of the ring boxes (reduced where holes are close).
-        physics: solver and contact settings.
+        physics: solver and contact settings; ``None`` (default): the part's own,
+            :meth:`PhysicsOptions.for_set` (the tuned defaults for Q1–Q3). :meth:`resolved`
+            fills it in; the built scene and the simulator's setup hold the resolved options.
         hole_plate_pos_world_m: nominal position of the hole plate's top-face centre [m].
         hole_plate_yaw_rad: nominal yaw of the hole plate about world z [rad].
         sensor_offset_m: flange to the F/T sensor's measuring face along the flange z [m].
@@ -73,7 +75,7 @@ class SceneConfig:
     drive: str = "ur5e"
     n_segments: int = 24
     ring_thickness_mm: float = 10.0
-    physics: PhysicsOptions = field(default_factory=PhysicsOptions)
+    physics: PhysicsOptions | None = None
     hole_plate_pos_world_m: tuple[float, float, float] = (0.45, 0.10, 0.10)
     hole_plate_yaw_rad: float = 0.0
     sensor_offset_m: float = 0.035
@@ -94,9 +96,9 @@ class SceneConfig:
                 f"n_segments: expected an integer in [8, 256], got {self.n_segments!r}"
             )
         check_positive("ring_thickness_mm", self.ring_thickness_mm)
-        if not isinstance(self.physics, PhysicsOptions):
+        if self.physics is not None and not isinstance(self.physics, PhysicsOptions):
             raise ConfigError(
-                f"physics: expected PhysicsOptions, got {type(self.physics).__name__}"
+                f"physics: expected PhysicsOptions or None, got {type(self.physics).__name__}"
             )
         pos = as_vector("hole_plate_pos_world_m", self.hole_plate_pos_world_m, 3)
         object.__setattr__(self, "hole_plate_pos_world_m", tuple(float(v) for v in pos))
@@ -113,6 +115,19 @@ class SceneConfig:
             "wrist_armature_rot",
         ):
             check_positive(f, getattr(self, f))
+
+    def resolved(self, peg_set: PegHoleSet) -> SceneConfig:
+        """This config with the part's physics filled in (unchanged when it has options)."""
+        if self.physics is not None:
+            return self
+        return replace(self, physics=PhysicsOptions.for_set(peg_set))
+
+    @property
+    def physics_options(self) -> PhysicsOptions:
+        """The options of a resolved config (:meth:`resolved`)."""
+        if self.physics is None:
+            raise ConfigError("physics: not resolved for a part (SceneConfig.resolved)")
+        return self.physics
 
 
 @dataclass(frozen=True)
@@ -302,7 +317,7 @@ _QUADS = ((-1.0, -1.0), (1.0, -1.0), (-1.0, 1.0), (1.0, 1.0))
 def _add_hole_plate(
     spec: mujoco.MjSpec, peg_set: PegHoleSet, config: SceneConfig, info: SceneInfo
 ) -> None:
-    phys = config.physics
+    phys = config.physics_options
     body = spec.worldbody.add_body(name=HOLE_PLATE)
     body.pos = info.T_world_hb[:3, 3].tolist()
     body.quat = quat_from_matrix(info.T_world_hb[:3, :3]).tolist()
@@ -450,7 +465,7 @@ def _add_tool(
     config: SceneConfig,
     info: SceneInfo,
 ) -> None:
-    phys = config.physics
+    phys = config.physics_options
     # sensor housing on the flange side (visual only)
     g = flange.add_geom(
         name="ft_housing",
@@ -557,11 +572,11 @@ def _add_wrist(spec: mujoco.MjSpec, peg_set: PegHoleSet, config: SceneConfig) ->
 
 def build_spec(peg_set: PegHoleSet, config: SceneConfig | None = None) -> mujoco.MjSpec:
     """Build the scene's MjSpec (not compiled)."""
-    config = config or SceneConfig()
+    config = (config or SceneConfig()).resolved(peg_set)
     info = scene_info(peg_set, config)
     spec = mujoco.MjSpec()
     spec.modelname = f"multipih_{peg_set.name}_{config.drive}"
-    config.physics.apply(spec)
+    config.physics_options.apply(spec)
     spec.option.gravity = [0.0, 0.0, -9.81]
     spec.visual.global_.offwidth = 1280
     spec.visual.global_.offheight = 960

@@ -90,7 +90,12 @@ class Sim:
         sensor: SensorConfig | None = None,
     ) -> None:
         self.setup = SimSetup(
-            peg_set, scene or sc.SceneConfig(), sim or SimConfig(), sensor or SensorConfig()
+            peg_set,
+            # the part's own physics unless given (PhysicsOptions.for_set): the setup, and so
+            # every result file, holds the options the scene was built with
+            (scene or sc.SceneConfig()).resolved(peg_set),
+            sim or SimConfig(),
+            sensor or SensorConfig(),
         )
         self.peg_set = peg_set
         self.info = sc.scene_info(peg_set, self.setup.scene)
