@@ -24,8 +24,13 @@ EXPERIMENTS = (
     "monitoring",
     "segmentation",
     "robustness",
+    "generalise",
 )
-COMMANDS = ("demo", "view")  # modules multipih.<name>_cli with add_arguments / run, if present
+COMMANDS = (
+    "demo",
+    "view",
+    "commission",
+)  # modules multipih.<name>_cli with add_arguments / run, if present
 
 
 def _validate_sim(args: argparse.Namespace) -> int:
