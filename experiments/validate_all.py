@@ -8,12 +8,12 @@ from __future__ import annotations
 
 import argparse
 import datetime
-import json
 import platform
 import subprocess
 import sys
 from pathlib import Path
 
+from multipih.experiment.options import json_text
 from multipih.experiment.validate import validate
 from multipih.geometry import load_set
 
@@ -69,7 +69,7 @@ def main(argv: list[str] | None = None) -> None:
         for drive in args.drives:
             rep = validate(load_set(name), drive=drive)
             (out / f"{name}_{drive}.txt").write_text(
-                rep.table() + "\n" + json.dumps(rep.figures, sort_keys=True) + "\n",
+                rep.table() + "\n" + json_text(rep.figures, sort_keys=True) + "\n",
                 encoding="utf-8",
             )
             rows.append(rep.figures)
@@ -90,7 +90,7 @@ def main(argv: list[str] | None = None) -> None:
         "",
     ]
     (out / "summary.md").write_text("\n".join(md), encoding="utf-8")
-    (out / "summary.json").write_text(json.dumps(rows, indent=1, sort_keys=True), encoding="utf-8")
+    (out / "summary.json").write_text(json_text(rows, indent=1, sort_keys=True), encoding="utf-8")
 
 
 if __name__ == "__main__":
