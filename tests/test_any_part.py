@@ -202,9 +202,9 @@ def test_finer_clearance_gets_stiffer_contact_and_a_step_that_divides_the_period
 
 
 def _strategy_for(ps: PegHoleSet, **changes: Any) -> Any:
-    from multipih.model.scene import scene_info
     from dataclasses import replace
 
+    from multipih.model.scene import scene_info
     from multipih.strategy import StrategyConfig, ThreeStageStrategy
 
     cfg = StrategyConfig(**changes)
