@@ -70,10 +70,9 @@ def test_the_strategy_never_takes_the_spec_friction_as_mu_star() -> None:
     assert pipeline.resolve_skill(other, None, mu=0.42) is None
 
 
-def test_a_bundle_is_refused_for_another_part_and_a_missing_bundle_is_a_clear_error(
-    tmp_path: Path,
-) -> None:
-    from multipih.experiment.skills import load_bundle, load_skill, save_skill
+def _bundle(tmp_path: Path) -> tuple[PegHoleSet, Path]:
+    """A bundle for MYPART (Q1's part under another name) with Q1's GMM."""
+    from multipih.experiment.skills import load_skill, save_skill
 
     q1 = load_skill("Q1")
     part = load_set("Q1").replace(name="MYPART")
@@ -90,6 +89,15 @@ def test_a_bundle_is_refused_for_another_part_and_a_missing_bundle_is_a_clear_er
         theta_range_deg=(22.0, 58.0),
         theta0_deg=40.0,
     )
+    return part, bundle
+
+
+def test_a_bundle_is_refused_for_another_part_and_a_missing_bundle_is_a_clear_error(
+    tmp_path: Path,
+) -> None:
+    from multipih.experiment.skills import load_bundle
+
+    part, bundle = _bundle(tmp_path)
     sk = load_bundle(bundle)
     assert sk.mu == 0.4 and sk.theta0_deg == 40.0 and sk.theta_range_deg == (22.0, 58.0)
     assert pipeline.resolve_skill(part, sk) is sk
@@ -102,6 +110,40 @@ def test_a_bundle_is_refused_for_another_part_and_a_missing_bundle_is_a_clear_er
         load_bundle(tmp_path)
     text = (bundle / "MYPART.json").read_text()
     json.loads(text, parse_constant=lambda c: pytest.fail(f"invalid JSON {c}"))
+
+
+def test_the_pipeline_runs_a_spec_file_with_its_bundle_and_keys_the_summary_by_name(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    part, bundle = _bundle(tmp_path)
+    path = tmp_path / "part.toml"
+    part.save(path)
+    seen: list[dict[str, Any]] = []
+
+    def fake(fn: Any, specs: list[dict[str, Any]], out: Any, **kw: Any) -> list[dict[str, Any]]:
+        seen.extend(specs)
+        assert "skill" in kw["settings"] and "MYPART.npz" in kw["settings"]["skill"]
+        return [
+            {
+                "id": s["id"],
+                "set": "MYPART",
+                "success": True,
+                "total_time_s": 30.0,
+                "theta_err_deg": 0.5,
+            }
+            for s in specs
+        ]
+
+    monkeypatch.setattr(pipeline, "run_trials", fake)
+    argv = ["experiment", "pipeline", "--sets", str(path), "--skill", str(bundle), "--trials", "2"]
+    assert cli.main([*argv, "--out", str(tmp_path / "o")]) == 0
+    summary = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
+    assert summary["MYPART"]["successes"] == 2
+    assert all(s["skill"] == str(bundle.resolve()) for s in seen)
+    # a bundle for one set only
+    two = ["experiment", "pipeline", "--skill", str(bundle), "--out", str(tmp_path / "p")]
+    assert cli.main([*two, "--sets", str(path), "Q1"]) == 2
+    assert "--skill: expected one set" in capsys.readouterr().err
 
 
 def test_the_packaged_sets_keep_their_packaged_skill_and_belief() -> None:

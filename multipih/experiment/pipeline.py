@@ -574,7 +574,8 @@ def run(args: argparse.Namespace) -> int:
         settings=settings,
         force_new=getattr(args, "force_new", False),
     )
-    summary = summarise(rows, args.sets)
+    # keyed by the set's name, as its rows are (a spec file's path is not its name)
+    summary = summarise(rows, [load_set(s).name for s in args.sets])
     summary["_run"] = {
         # a resumed run's call is short: the trials' own wall times say what the run cost
         "wall_s_this_call": time.perf_counter() - t0,
