@@ -377,7 +377,8 @@ def _narrowed(
     from multipih.experiment.stage1 import check_tilt_range
 
     lo, hi = cal.get("theta_range_deg", tilt["theta_range_deg"])
-    if (lo, hi) == tuple(tilt["theta_range_deg"]):
+    geo = tilt["theta_range_deg"]
+    if math.isclose(lo, geo[0], abs_tol=1e-6) and math.isclose(hi, geo[1], abs_tol=1e-6):
         return tilt
     if hi - lo < 2.0 * tol:
         raise ConfigError(
@@ -472,7 +473,8 @@ def measured_range_deg(
     held = [th for th, ok in presses if ok and lo <= th <= hi]
     if held:
         lo, hi = min(held), max(held)
-    return (float(lo), float(hi))
+    # (the presses' angles went through radians: 19.999999999999996 is 20)
+    return (round(float(lo), 6), round(float(hi), 6))
 
 
 def _demonstrate(cell: PegHoleSet, out: Path, args: argparse.Namespace) -> dict[str, Any]:
