@@ -24,9 +24,10 @@ EXPERIMENTS = (
     "monitoring",
     "segmentation",
     "robustness",
+    "generalise",
 )
 # modules multipih.<name>_cli with add_arguments / run, if present
-COMMANDS = ("demo", "view", "teach", "rl")
+COMMANDS = ("demo", "view", "teach", "commission", "rl")
 
 
 def _validate_sim(args: argparse.Namespace) -> int:
