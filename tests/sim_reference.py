@@ -14,7 +14,10 @@ Regenerate (only on purpose, at a commit whose behaviour is the reference)::
     PYTHONPATH=. python3 tests/sim_reference.py            # writes tests/data/sim_reference.npz
     PYTHONPATH=. python3 tests/sim_reference.py --full     # digests of the whole episodes
 
-The committed files were made at commit d58228b (before the lean ``Sim.step``).
+The committed files were made at commit d58228b (before the lean ``Sim.step``); the whole
+episodes' digests (``--full``) of the ur5e drive were made again at 09fa8d9, after 17325a4 changed
+stage 3's guarded approach on purpose (``InsertionConfig.load_hold_s``: the demo episode ends at
+43.93 s instead of 42.50 s); the wrist drive's episode did not change.
 """
 
 from __future__ import annotations
