@@ -25,6 +25,7 @@ from multipih.viewer.server import (
     DEFAULT_PORT,
     notify_all,
     run_javascript,
+    serve_until_interrupt,
     start_server,
     url_of,
 )
@@ -471,11 +472,7 @@ class EpisodeViewer:
 
     def serve_forever(self) -> None:
         """Block until Ctrl-C."""
-        try:
-            while True:
-                time.sleep(1.0)
-        except KeyboardInterrupt:
-            pass
+        serve_until_interrupt()
 
     def close(self) -> None:
         """Stop the playback thread and the server."""

@@ -16,7 +16,7 @@ from pathlib import Path
 
 import numpy as np
 
-from multipih.exceptions import ConfigError
+from multipih.exceptions import ConfigError, DataFormatError
 from multipih.experiment.episode import Episode
 from multipih.viewer.app import scene_model_of
 from multipih.viewer.draw import SceneNodes, camera_for, episode_frame
@@ -54,7 +54,8 @@ def _readouts(story: EpisodeStory, model: SceneModel, ks: np.ndarray) -> list[st
     for k in ks:
         state = episode_frame(ep, int(k))
         model.kinematics(np.asarray(state.q, dtype=float))
-        assert state.peg_depth_m is not None
+        if state.peg_depth_m is None:
+            raise DataFormatError(f"episode frame {int(k)}: expected peg depths, got none")
         pegs = model.peg_states(state.peg_depth_m, state.contact_pos, story.seated_m)
         out.append(story.readout_html(int(k), pegs))
     return out

@@ -5,6 +5,7 @@ from __future__ import annotations
 import contextlib
 import io
 import socket
+import time
 from typing import TYPE_CHECKING
 
 from multipih.exceptions import MultipihError
@@ -114,3 +115,12 @@ __all__ = [
     "start_server",
     "url_of",
 ]
+
+
+def serve_until_interrupt() -> None:
+    """Block until Ctrl-C (the apps' ``serve_forever``; their threads keep serving)."""
+    try:
+        while True:
+            time.sleep(1.0)
+    except KeyboardInterrupt:
+        pass

@@ -46,6 +46,7 @@ from multipih.experiment.demonstrations import (
 from multipih.geometry import PegHoleSet
 from multipih.model import SceneConfig
 from multipih.sim import Observation, SensorConfig, Sim, SimConfig
+from multipih.viewer.server import serve_until_interrupt
 
 DRIVES = ("ur5e", "wrist")
 
@@ -744,11 +745,7 @@ class TeachApp:
 
     def serve_forever(self) -> None:
         """Block until Ctrl-C."""
-        try:
-            while True:
-                time.sleep(1.0)
-        except KeyboardInterrupt:
-            pass
+        serve_until_interrupt()
 
     def close(self) -> None:
         """Stop the stepping thread and the server."""
