@@ -107,6 +107,23 @@ def test_the_rotation_limit_ends_with_minus_2() -> None:
     assert term and info["outcome"] == "rotation_limit" and r == -2.0
 
 
+def test_a_force_stop_costs_more_than_any_continuation(env: InsertionEnv) -> None:
+    # the start offset puts the pins on the board: pushing straight down trips the 50 N stop;
+    # its reward is -2 and -1 for each step left (a flat -2 paid better than trying)
+    env.reset(seed=1)
+    rewards, info = [], {}
+    for _ in range(50):
+        _, r, term, trunc, info = env.step(np.array([0.0, 0.0, -1.0, 0.0]))
+        rewards.append(r)
+        if term or trunc:
+            break
+    n = len(rewards)
+    assert info["outcome"] == "force_limit" and n < 50, info
+    assert rewards[-1] == pytest.approx(-2.0 - (50 - n))
+    assert all(-1.0 <= r < 0.0 for r in rewards[:-1])
+    assert env.fault_reward(50) == -2.0
+
+
 def test_an_episode_is_at_most_50_steps(env: InsertionEnv) -> None:
     env.reset(seed=0, options={"hole_pose": InitialDeviation()})
     n = 0

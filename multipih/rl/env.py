@@ -14,12 +14,15 @@ The task as seed 004 defines it (its Sections 2.3–2.6 and 3.2):
   full-insertion pose (the true hole frame's origin); +10 and ``terminated`` when every peg is at
   full depth (the simulator's truth test); −2 and ``terminated`` when the rotation limit (15°
   about any axis of the nominal hole frame) is exceeded; the step reward and ``terminated`` when
-  the TCP leaves the workspace (a cylinder of radius 7 mm about the nominal hole axis); −2 and
+  the TCP leaves the workspace (a cylinder of radius 7 mm about the nominal hole axis);
   ``terminated`` when the simulator ends the episode (its force limit, unstable physics, a sensor
-  fault: ``info["outcome"]`` says which — not in the paper, whose robot had no such stop: with
-  the step reward there, ending an episode early by force would pay, as every step's reward is
-  negative; ``fault_penalty``). α is not given in the paper: ``reward_alpha_per_m`` (default
-  300 m⁻¹: the reward halves 1.8 mm from the goal, −0.96 at the workspace's edge);
+  fault: ``info["outcome"]`` says which) with the reward ``fault_penalty`` (−2) **minus one for
+  every step the episode had left** — the worst the remaining steps could have earned (each
+  step's reward is above −1). Not in the paper, whose robot had no such stop; with a flat −2
+  here, ending an episode on the force stop paid better than trying (every step's reward is
+  negative), and a first SAC-Force run learned exactly that (docs/rl.md). α is not given in
+  the paper: ``reward_alpha_per_m`` (default 300 m⁻¹: the reward halves 1.8 mm from the goal,
+  −0.96 at the workspace's edge);
 - **the start** 2 mm above the nominal assembly pose (the tips ``start_gap_m`` above the nominal
   top face), with the **training noise** of seed 004: the start moved by U(±2 mm) in x and y and
   turned by U(±2°) about the hole axis (``start_noise``); an evaluation passes the hole plate's
@@ -76,7 +79,8 @@ class InsertionEnvConfig:
         rotation_limit_rad: about any axis of the nominal hole frame (seed 004: 15°).
         rotation_penalty: the reward when the rotation limit ends the episode (seed 004: −2).
         fault_penalty: the reward when the simulator ends it short of success (force limit,
-            unstable physics, a sensor fault; not in seed 004).
+            unstable physics, a sensor fault; not in seed 004), to which −1 per step left is
+            added (:meth:`InsertionEnv.fault_reward`).
         success_reward: the reward at full insertion (seed 004: 10).
         reward_alpha_per_m: α of −tanh(α·d) [1/m] (not given in the paper; our choice).
         start_gap_m: the tips above the nominal top face at the start [m] (seed 004: 2 mm).
@@ -281,7 +285,7 @@ class InsertionEnv(gym.Env):  # type: ignore[misc]
         if self.sim.done:
             terminated = True
             outcome = out.kind.value
-            reward = c.success_reward if out.success else c.fault_penalty
+            reward = c.success_reward if out.success else self.fault_reward(self._steps)
         elif self._rotation_rad(obs) > c.rotation_limit_rad:
             terminated, outcome, reward = True, "rotation_limit", c.rotation_penalty
         elif self._radius_m(obs) > c.workspace_radius_m:
@@ -293,6 +297,13 @@ class InsertionEnv(gym.Env):  # type: ignore[misc]
         info = self._info(outcome)
         info["distance_m"] = d
         return self._observation(w_mean), float(reward), terminated, truncated, info
+
+    def fault_reward(self, steps_taken: int) -> float:
+        """The reward when the simulator stops the episode after ``steps_taken`` steps:
+        ``fault_penalty`` plus −1 for each of the steps left, so that no stop pays better than
+        carrying on (a step's reward −tanh(α·d) is above −1)."""
+        c = self.config
+        return c.fault_penalty - float(max(c.max_steps - steps_taken, 0))
 
     def close(self) -> None:
         if self._cameras is not None:
