@@ -150,6 +150,21 @@ def test_recorded_demonstration_is_seeded_and_inserts():
     assert a.theta0_rad[0] > 0 > a.theta0_rad[1]
 
 
+def test_demonstrations_in_worker_processes_are_the_same_set():
+    ps = dataclasses.replace(load_set("Q2"), chamfer_mm=0.5)
+    tc = TeacherConfig(n_per_pattern=1, large_deg=(3.0, 3.5), time_limit_s=3.0, record_every=10)
+    one = record_demos(ps, tc, seed=4)
+    two = record_demos(ps, tc, seed=4, processes=2)
+    for f in dataclasses.fields(one):
+        a, b = getattr(one, f.name), getattr(two, f.name)
+        if isinstance(a, np.ndarray):
+            np.testing.assert_array_equal(a, b, err_msg=f.name)
+        else:
+            assert a == b, f.name
+    with pytest.raises(ConfigError, match="processes"):
+        record_demos(ps, tc, seed=4, processes=0)
+
+
 def test_version_1_file_loads_as_the_teachers(tmp_path):
     p = save_demos(_synthetic(), tmp_path / "d.npz")
     with np.load(p) as z:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import math
 from pathlib import Path
 
 import numpy as np
@@ -103,3 +104,13 @@ def test_a_monitor_track_round_trips_and_version_1_files_still_load(
     v3 = Episode({**episode.meta, "version": 3}, dict(episode.arrays))
     with pytest.raises(DataFormatError, match="expected version 1 or 2"):
         Episode.load(v3.save(tmp_path / "v3.npz"))
+
+
+def test_the_meta_is_valid_json_with_nan_as_null(episode: Episode, tmp_path: Path) -> None:
+    meta = {**episode.meta, "outcome": {**episode.meta["outcome"], "full_depth_t_s": float("nan")}}
+    p = Episode(meta, dict(episode.arrays)).save(tmp_path / "nan.npz")
+    with np.load(p) as z:
+        text = str(z["meta"])
+    assert "NaN" not in text
+    json.loads(text, parse_constant=lambda c: pytest.fail(f"non-JSON token {c}"))
+    assert math.isnan(Episode.load(p).outcome["full_depth_t_s"])  # read back exactly

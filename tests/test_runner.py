@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import math
 from pathlib import Path
 from typing import Any
 
@@ -80,3 +81,37 @@ def test_progress_redraws_between_trials_on_a_terminal(monkeypatch) -> None:
     assert err.getvalue().count("\r") == before + 1 and "1/4 (1 resumed)" in err.getvalue()
     assert "eta      ?" in err.getvalue()  # no estimate before a trial of this call finished
     prog.close()
+
+
+def _nan_trial(spec: dict[str, Any]) -> dict[str, Any]:
+    import numpy as np
+
+    return {
+        "t_s": float("nan"),
+        "peak": np.float32("inf"),
+        "depths": np.array([1.0, np.nan]),
+        "at_declaration": None,
+        "nested": {"theta": [-np.inf]},
+    }
+
+
+def test_results_are_valid_json_and_a_resume_reads_nan_back(tmp_path: Path) -> None:
+    out = tmp_path / "out"
+    specs = [{"id": "a"}, {"id": "b"}]
+    fresh = run_trials(_nan_trial, specs[:1], out, processes=1)
+    resumed = run_trials(_nan_trial, specs, out, processes=1)
+    text = (out / RESULTS).read_text()
+    assert "NaN" not in text and "Infinity" not in text
+    for line in text.splitlines():
+        json.loads(line, parse_constant=lambda c: pytest.fail(f"non-JSON token {c}"))
+    for rec in (fresh[0], resumed[0], resumed[1], load_results(out)["a"]):
+        assert math.isnan(rec["t_s"]) and rec["peak"] == math.inf and math.isnan(rec["depths"][1])
+        assert rec["depths"][0] == 1.0 and rec["nested"]["theta"] == [-math.inf]
+        assert rec["at_declaration"] is None and "_nonfinite" not in rec  # None stays None
+
+
+def test_files_with_the_old_nan_tokens_still_load(tmp_path: Path) -> None:
+    out = tmp_path / "out"
+    out.mkdir()
+    (out / RESULTS).write_text('{"id": "a", "t_s": NaN}\n')
+    assert math.isnan(load_results(out)["a"]["t_s"])

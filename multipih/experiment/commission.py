@@ -36,6 +36,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import os
 import sys
 import time
 from dataclasses import asdict
@@ -477,6 +478,11 @@ def measured_range_deg(
     return (round(float(lo), 6), round(float(hi), 6))
 
 
+def _processes(args: argparse.Namespace) -> int:
+    """``--processes``, or every core."""
+    return int(args.processes) if args.processes is not None else (os.cpu_count() or 1)
+
+
 def _demonstrate(cell: PegHoleSet, out: Path, args: argparse.Namespace) -> dict[str, Any]:
     from multipih.experiment.demonstrations import (
         TeacherConfig,
@@ -490,7 +496,8 @@ def _demonstrate(cell: PegHoleSet, out: Path, args: argparse.Namespace) -> dict[
     ps = cell.replace(chamfer_mm=float(args.demo_chamfer_mm))
     teacher = TeacherConfig(n_per_pattern=int(args.demos_per_pattern))
     seed = _demo_seed(args)
-    demos = record_demos(ps, teacher, drive=args.drive, seed=seed, n_segments=16)
+    n_proc = _processes(args)
+    demos = record_demos(ps, teacher, drive=args.drive, seed=seed, n_segments=16, processes=n_proc)
     rounds = []
     for r in range(int(args.corrections)):
         fit, groups, _, _ = fit_demos(demos, seed)
@@ -501,6 +508,7 @@ def _demonstrate(cell: PegHoleSet, out: Path, args: argparse.Namespace) -> dict[
             seed=seed + 1000 * (r + 1),
             n_segments=16,
             learner=(GMR(fit.model), groups.S),
+            processes=n_proc,
         )
         kinds, counts = np.unique(more.outcome, return_counts=True)
         rounds.append(dict(zip(kinds.tolist(), counts.tolist(), strict=True)))

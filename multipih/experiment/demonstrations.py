@@ -541,6 +541,45 @@ def _one_demo(
     }
 
 
+@dataclass(frozen=True)
+class _DemoTask:
+    """One demonstration to run (picklable, for a worker process)."""
+
+    peg_set: PegHoleSet
+    drive: str
+    n_segments: int
+    teacher: TeacherConfig
+    sensor: SensorConfig
+    pattern: str
+    seed: int
+    learner: tuple[Any, Any] | None
+
+
+#: the simulator of this process, by scene (a worker runs many demonstrations on one)
+_SIMS: dict[tuple[Any, ...], Sim] = {}
+
+
+def _run_demo_task(
+    task: _DemoTask, cache: dict[tuple[Any, ...], Sim] | None = None
+) -> dict[str, Any]:
+    """Run one demonstration on the cached simulator of its scene (a worker's: ``_SIMS``)."""
+    sims = _SIMS if cache is None else cache
+    key = (task.peg_set, task.drive, task.n_segments, task.teacher.time_limit_s, task.sensor)
+    sim = sims.get(key)
+    if sim is None:
+        sims.clear()  # one scene at a time: a Sim holds a MuJoCo model and data
+        sim = Sim(
+            task.peg_set,
+            SceneConfig(drive=task.drive, n_segments=task.n_segments),
+            SimConfig(time_limit_s=task.teacher.time_limit_s),
+            task.sensor,
+        )
+        sims[key] = sim
+    rec = _one_demo(sim, task.peg_set, task.teacher, task.pattern, task.seed, task.learner)
+    rec["seed"] = task.seed
+    return rec
+
+
 def record_demos(
     peg_set: PegHoleSet,
     teacher: TeacherConfig | None = None,
@@ -550,31 +589,44 @@ def record_demos(
     sensor: SensorConfig | None = None,
     n_segments: int = 16,
     learner: tuple[Any, Any] | None = None,
+    processes: int = 1,
 ) -> DemoSet:
     """Run the teacher's demonstrations of every pattern on one set (seeded).
 
     With ``learner = (regressor, S)`` they are corrections: the skill (Algorithm 1, method E,
     with that regressor and compliant set) drives and the teacher's ω_y is only recorded (ξ's
     last column; ``driver = "learner"``).
+
+    ``processes`` > 1 runs the demonstrations in that many worker processes (one simulator each,
+    one BLAS thread): each demonstration depends on its own seed only, so the set is the same
+    as in one process (tested).
     """
     tc = teacher or TeacherConfig()
-    sim = Sim(
-        peg_set,
-        SceneConfig(drive=drive, n_segments=n_segments),
-        SimConfig(time_limit_s=tc.time_limit_s),
-        sensor or SensorConfig(),
-    )
+    if isinstance(processes, bool) or not isinstance(processes, int) or processes < 1:
+        raise ConfigError(f"processes: expected an int >= 1, got {processes!r}")
     seeds = np.random.SeedSequence(seed).generate_state(len(PATTERNS) * tc.n_per_pattern)
-    per: list[dict[str, Any]] = []
-    pats: list[str] = []
-    i = 0
-    for pattern in PATTERNS:
-        for _ in range(tc.n_per_pattern):
-            rec = _one_demo(sim, peg_set, tc, pattern, int(seeds[i]), learner)
-            rec["seed"] = int(seeds[i])
-            per.append(rec)
-            pats.append(pattern)
-            i += 1
+    pats = [pattern for pattern in PATTERNS for _ in range(tc.n_per_pattern)]
+    tasks = [
+        _DemoTask(peg_set, drive, n_segments, tc, sensor or SensorConfig(), pat, int(sd), learner)
+        for pat, sd in zip(pats, seeds, strict=True)
+    ]
+    if processes == 1 or len(tasks) <= 1:
+        local: dict[tuple[Any, ...], Sim] = {}
+        per = [_run_demo_task(t, local) for t in tasks]
+    else:
+        import concurrent.futures as cf
+        import multiprocessing as mp
+        import sys
+
+        from multipih.experiment.runner import one_thread_per_worker
+
+        ctx = mp.get_context("fork" if sys.platform.startswith("linux") else "spawn")
+        with cf.ProcessPoolExecutor(
+            max_workers=min(processes, len(tasks)),
+            mp_context=ctx,
+            initializer=one_thread_per_worker,
+        ) as pool:
+            per = list(pool.map(_run_demo_task, tasks))
     cat = {k: np.concatenate([r[k] for r in per]) for k in _PER_STEP if k != "demo"}
     demo_idx = np.concatenate([np.full(r["t_s"].shape[0], j) for j, r in enumerate(per)])
     return DemoSet(

@@ -28,7 +28,6 @@ Format (``.npz``, compressed; version 2 — version 1 files load too) — docume
 from __future__ import annotations
 
 import datetime
-import json
 import subprocess
 import zipfile
 import zlib
@@ -40,6 +39,7 @@ import numpy as np
 
 from multipih import __version__
 from multipih.exceptions import DataFormatError
+from multipih.experiment.runner import decode_record, encode_record
 from multipih.sim import Observation, Outcome, Sim
 from multipih.sim._floats import quat_from_matrix_f, so3_log_f
 
@@ -171,7 +171,9 @@ class Episode:
         p.parent.mkdir(parents=True, exist_ok=True)
         tmp = p.with_name(p.name + ".part")
         with tmp.open("wb") as fh:
-            payload: dict[str, Any] = {"meta": np.array(json.dumps(self.meta)), **self.arrays}
+            # valid JSON (no NaN tokens), read back exactly (runner.encode_record)
+            meta = encode_record(self.meta)
+            payload: dict[str, Any] = {"meta": np.array(meta), **self.arrays}
             np.savez_compressed(fh, **payload)
         tmp.replace(p)  # atomic: a reader never sees half a file
         return p
@@ -186,7 +188,7 @@ class Episode:
                 files = set(z.files)
                 if "meta" not in files:
                     raise DataFormatError(f"{p}: not a multipih episode (no 'meta' entry)")
-                meta = json.loads(str(z["meta"]))
+                meta = decode_record(str(z["meta"]))
                 arrays = {k: z[k] for k in files if k != "meta"}
         except DataFormatError:
             raise

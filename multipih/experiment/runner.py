@@ -177,6 +177,63 @@ def check_settings(
     f.write_text(json.dumps(record, indent=1, sort_keys=True) + "\n", encoding="utf-8")
 
 
+#: the key of a results line listing its non-finite numbers (``encode_record``)
+NONFINITE_KEY = "_nonfinite"
+
+
+def _plain(o: Any, at: tuple[Any, ...], found: list[dict[str, Any]]) -> Any:
+    import math
+
+    import numpy as np
+
+    if isinstance(o, dict):
+        return {str(k): _plain(v, (*at, str(k)), found) for k, v in o.items()}
+    if isinstance(o, (list, tuple)):
+        return [_plain(v, (*at, i), found) for i, v in enumerate(o)]
+    if isinstance(o, np.ndarray):
+        return _plain(o.tolist(), at, found)
+    if isinstance(o, np.generic):
+        o = o.item()
+    if isinstance(o, float) and not math.isfinite(o):
+        found.append({"at": list(at), "value": repr(o)})  # 'nan', 'inf' or '-inf'
+        return None
+    if isinstance(o, Path):
+        return str(o)
+    return o
+
+
+def encode_record(rec: dict[str, Any]) -> str:
+    """One line of ``results.jsonl``: valid JSON (RFC 8259, no NaN tokens). A non-finite number
+    is ``null`` where it stood, and the line's ``"_nonfinite"`` lists where and which (``{"at":
+    ["full_depth_t_s"], "value": "nan"}``), so that :func:`decode_record` gives the record back
+    exactly — a ``null`` that was ``None`` stays ``None``."""
+    found: list[dict[str, Any]] = []
+    plain = _plain(rec, (), found)
+    if NONFINITE_KEY in plain:
+        raise ConfigError(f"trial record: the key {NONFINITE_KEY!r} is reserved")
+    if found:
+        plain[NONFINITE_KEY] = found
+    return json.dumps(plain, sort_keys=True, allow_nan=False)
+
+
+def decode_record(line: str) -> dict[str, Any]:
+    """A line of ``results.jsonl`` back as the record that was written (non-finite numbers
+    restored from ``"_nonfinite"``); the NaN tokens of files written before are read too."""
+    rec = json.loads(line)
+    if not isinstance(rec, dict):
+        return rec  # type: ignore[no-any-return]  # load_results names the line
+    for item in rec.pop(NONFINITE_KEY, None) or []:
+        try:
+            *head, last = item["at"]
+            node = rec
+            for k in head:
+                node = node[k]
+            node[last] = float(item["value"])
+        except (KeyError, IndexError, TypeError, ValueError):
+            raise json.JSONDecodeError(f"bad {NONFINITE_KEY} entry {item!r}", line, 0) from None
+    return rec
+
+
 def load_results(out_dir: str | Path) -> dict[str, dict[str, Any]]:
     """Finished trials by id. A last line cut by an interruption is ignored (and rewritten)."""
     path = Path(out_dir) / RESULTS
@@ -197,7 +254,7 @@ def load_results(out_dir: str | Path) -> dict[str, dict[str, Any]]:
         if not line.strip():
             continue
         try:
-            rec = json.loads(line)
+            rec = decode_record(line)
         except json.JSONDecodeError:
             if last and cut_last:
                 break  # a line cut by an interruption: that trial runs again
@@ -334,10 +391,11 @@ def run_trials(
     with path.open("a", encoding="utf-8") as fh:
 
         def write(rec: dict[str, Any]) -> None:
-            fh.write(json.dumps(rec, sort_keys=True, default=_json_default) + "\n")
+            line = encode_record(rec)
+            fh.write(line + "\n")
             fh.flush()
             os.fsync(fh.fileno())
-            done[str(rec["id"])] = rec
+            done[str(rec["id"])] = decode_record(line)  # as a resume will read it back
             prog.step()
 
         if scheduler is not None:

@@ -16,6 +16,7 @@ import numpy as np
 
 from multipih.exceptions import DataFormatError
 from multipih.experiment.episode import FORMAT, READ_ERRORS, Episode
+from multipih.experiment.runner import decode_record
 
 MAX_PLOT_POINTS = 2000
 
@@ -33,7 +34,7 @@ def read_meta(path: str | Path) -> dict[str, Any]:
         with np.load(p, allow_pickle=False) as z:
             if "meta" not in z.files:
                 raise DataFormatError(f"{p}: not a multipih episode (no 'meta' entry)")
-            meta = json.loads(str(z["meta"]))
+            meta = decode_record(str(z["meta"]))
     except DataFormatError:
         raise
     except READ_ERRORS as exc:
