@@ -10,6 +10,7 @@ import pytest
 
 from multipih.control.insertion import (
     BRANCH_GMR,
+    BRANCH_HOLD,
     BRANCH_IMC,
     BRANCH_SAMPLE,
     BRANCH_TEACHER,
@@ -234,6 +235,39 @@ def test_entry_press_ends_below_its_depth():
     for i in range(400):
         d = ctrl.step(_obs_fx(0.0, 0.0, 0.002 * (i + 2))).delta_pbar
     assert abs(d[0]) < 1e-7
+
+
+def test_free_space_holds_everything_but_the_approach():
+    # noise in free space (|f| < 1 N) is not integrated into a sideways drift or a turn
+    rng = np.random.default_rng(0)
+    noise = [(0.05 * rng.normal() + 0.03, 0.05 * rng.normal()) for _ in range(300)]
+    for method in ("A", "B", "E"):
+        ctrl = InsertionController(InsertionConfig(method=method), StubRegressor(a=1.0), [0])
+        ctrl.reset(_obs_fx(0.0, 0.0))
+        d = np.array(
+            [ctrl.step(_obs_fx(fx, fz, 0.002 * i)).delta_pbar for i, (fx, fz) in enumerate(noise)]
+        )
+        assert np.all(d[:, [0, 1, 3, 4, 5]] == 0.0) and np.all(d[:, 2] < 0.0), method
+        assert np.all(ctrl.log.branch == BRANCH_HOLD) and ctrl.last_omega_y == 0.0
+        # a side contact (|f| >= 1 N, f_z still small) releases it: the impedance acts
+        d1 = ctrl.step(_obs_fx(-1.5, 0.2, 1.0)).delta_pbar
+        assert d1[0] != 0.0 and ctrl.log.branch[-1] != BRANCH_HOLD
+    # before the ninth session the impedance acted from the start: the bias drifts x
+    old = InsertionController(InsertionConfig(method="A", hold_until_contact=False), None, None)
+    old.reset(_obs_fx(0.0, 0.0))
+    drift = sum(
+        old.step(_obs_fx(fx, fz, 0.002 * i)).delta_pbar[0] for i, (fx, fz) in enumerate(noise)
+    )
+    assert abs(drift) > 1e-6
+    # pegs that fell into their holes untouched (below contact_within_m) are released too
+    cfg = InsertionConfig(method="A", contact_within_m=1e-4, approach_vz=0.001)
+    ctrl = InsertionController(cfg, None, None)
+    ctrl.reset(_obs_fx(0.0, 0.0))
+    for i in range(100):  # 0.2 mm at 1 mm/s
+        ctrl.step(_obs_fx(0.5, 0.0, 0.002 * i))
+    assert ctrl.log.branch[0] == BRANCH_HOLD and ctrl.log.branch[-1] == BRANCH_IMC
+    with pytest.raises(ConfigError, match="hold_until_contact"):
+        InsertionConfig(hold_until_contact=1)  # type: ignore[arg-type]
 
 
 def test_entry_press_config_errors():

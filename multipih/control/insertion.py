@@ -73,6 +73,9 @@ BRANCH_SAMPLE = 2
 """Branch code: β from a conditional-mixture sample (method C)."""
 BRANCH_TEACHER = 3
 """Branch code: β given from outside (a demonstrator), ``step_with_omega``."""
+BRANCH_HOLD = 4
+"""Branch code: free space before the first contact, only the approach moves
+(``InsertionConfig.hold_until_contact``)."""
 
 
 class Regressor(Protocol):
@@ -150,6 +153,14 @@ class InsertionConfig:
         press_out_until_m: that depth of the command [m].
         press_out_imc: β by impedance while the outward press is on (the demonstrations that
             taught the regressor had no such press: its f_x input is off by the press then).
+        hold_until_contact: until the first contact (``|f| >= contact_force_n``, or the pegs
+            fell in untouched, see ``contact_within_m``) only z moves: x, y and the rotations
+            hold and the impedance and the regressor wait. In free space the F/T reads noise,
+            which an impedance without stiffness integrates into a drift (measured, Table III
+            Q1 trial 32 at fe02273: 1.0 mm sideways over the 7 mm approach from a start that
+            clears a 10° tilt — the pegs then landed beside their 0.5 mm chamfers); the
+            scripted teacher also holds its turn until the touch. ``False``: the impedance
+            acts from the start (before the ninth session).
         pivot_pbar_m: the rotation pivot in {p̄} [m].
         dt_s: control period [s].
         log_capacity: steps the log holds (longer episodes keep the first ones).
@@ -176,6 +187,7 @@ class InsertionConfig:
     press_out_n: float = 0.0
     press_out_until_m: float = 0.002
     press_out_imc: bool = True
+    hold_until_contact: bool = True
     pivot_pbar_m: tuple[float, float, float] = (0.0, 0.0, 0.0)
     dt_s: float = 0.002
     log_capacity: int = 60_000
@@ -209,6 +221,10 @@ class InsertionConfig:
         check_positive("press_out_until_m", self.press_out_until_m)
         if not isinstance(self.press_out_imc, bool):
             raise ConfigError(f"press_out_imc: expected a bool, got {self.press_out_imc!r}")
+        if not isinstance(self.hold_until_contact, bool):
+            raise ConfigError(
+                f"hold_until_contact: expected a bool, got {self.hold_until_contact!r}"
+            )
         check_positive("dt_s", self.dt_s)
         if not isinstance(self.impedance, AdmittanceConfig):
             raise ConfigError(
@@ -316,6 +332,7 @@ class InsertionController(Controller):
         self._x_in = np.zeros(3)
         self._w = np.zeros(6)
         self._delta = np.zeros(6)
+        self._v_hold = np.zeros(6)  # the impedance's "velocity" while holding
         cap = cfg.log_capacity
         self._log_t = np.zeros(cap)
         self._log_sp = np.zeros(cap)
@@ -329,6 +346,7 @@ class InsertionController(Controller):
         self._e_prev = math.nan
         self._de = 0.0
         self._touched = False
+        self._released = not cfg.hold_until_contact  # x, y, rotations move (see the config)
         self._loaded = False  # the press has been reached (see load_hold_s)
         self._t_in_contact = 0.0  # how long f_z has stayed >= contact_force_n [s]
         self._met_press = False  # ... and whether it met force_z_n in that time
@@ -348,6 +366,7 @@ class InsertionController(Controller):
         self._e_prev = math.nan
         self._de = 0.0
         self._touched = False
+        self._released = not self.config.hold_until_contact
         self._loaded = False
         self._t_in_contact = 0.0
         self._met_press = False
@@ -394,9 +413,17 @@ class InsertionController(Controller):
                 w[0] = fx + cfg.press_out_n  # the error of f_x against −press_out_n
                 pressing = True
         q = float(self._rng.random())
+        if not self._released:
+            within = cfg.contact_within_m
+            self._released = (
+                fx * fx + fy * fy + fz * fz >= cfg.contact_force_n * cfg.contact_force_n
+                or (within is not None and -self._z_travel > within)  # fell in untouched
+            )
         sp = math.nan
         omega_reg = 0.0
-        if self.regressor is not None:
+        if not self._released:
+            pass  # free space: nothing but the approach moves (hold_until_contact)
+        elif self.regressor is not None:
             x = self._x_in
             x[0] = fx
             x[1] = fz
@@ -404,10 +431,13 @@ class InsertionController(Controller):
             y, h = self.regressor.predict(x)
             omega_reg = float(y[0])
             sp = float(h @ self._mask_for(h.shape[0]))
-        v = self._imp.velocity(w)
+        v = self._imp.velocity(w) if self._released else self._v_hold
         # β branch
         method = cfg.method
-        if omega_teacher is not None:
+        if not self._released:
+            branch = BRANCH_HOLD
+            omega = 0.0
+        elif omega_teacher is not None:
             branch = BRANCH_TEACHER
             omega = omega_teacher
         elif method == "A" or (pressing and cfg.press_out_imc):
