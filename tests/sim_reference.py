@@ -17,7 +17,9 @@ Regenerate (only on purpose, at a commit whose behaviour is the reference)::
 The committed files were made at commit d58228b (before the lean ``Sim.step``); the whole
 episodes' digests (``--full``) of the ur5e drive were made again at 09fa8d9, after 17325a4 changed
 stage 3's guarded approach on purpose (``InsertionConfig.load_hold_s``: the demo episode ends at
-43.93 s instead of 42.50 s); the wrist drive's episode did not change.
+43.93 s instead of 42.50 s); the wrist drive's episode did not change. Both were made again at
+b6d3670, after stage 3 began to hold x, y and the rotations until the first contact
+(``InsertionConfig.hold_until_contact``): ur5e 44.08 s, wrist 43.33 s.
 """
 
 from __future__ import annotations
