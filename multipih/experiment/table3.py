@@ -462,9 +462,16 @@ def trial(spec: dict[str, Any]) -> dict[str, Any]:
         "depth_min_mm": float(gt.peg_depth_m.min()) * 1e3,
         "frac_gmr": log.branch_fraction(BRANCH_GMR) + log.branch_fraction(BRANCH_SAMPLE),
         "frac_imc": log.branch_fraction(BRANCH_IMC),
-        "sp_mean": float(np.nanmean(log.s_p)) if log.n_steps else float("nan"),
+        # s_p is NaN where the regressor did not run (method A, the free-space approach)
+        "sp_mean": _finite_mean(log.s_p),
         "steps": log.n_steps,
     }
+
+
+def _finite_mean(a: np.ndarray) -> float:
+    """The mean of the finite entries; NaN if there are none (no warning)."""
+    ok = np.isfinite(a)
+    return float(a[ok].mean()) if ok.any() else float("nan")
 
 
 def trial_specs(
