@@ -14,6 +14,9 @@ TABLES = {
     "results/pipeline/pipeline.md": lambda ln: ln.startswith("| Q"),
     "results/stage1/table.md": lambda ln: ln.startswith("| Q"),
     "results/seed004/table.md": lambda ln: ln.startswith("| multipih"),
+    "results/validate-sim/summary.md": lambda ln: ln.startswith("| Q"),
+    # the README's short form of the estimation table (its last table)
+    "results/estimation/table.md": lambda ln: ln.startswith("| Q") and ln.count("|") == 8,
 }
 
 
