@@ -37,7 +37,9 @@ def _load(root: Path, run: str) -> dict[str, Any]:
     try:
         data: dict[str, Any] = json.loads(path.read_text(encoding="utf-8"))
     except FileNotFoundError:
-        raise SystemExit(f"estimation_table: missing {path} (run the estimation step first)")
+        raise SystemExit(
+            f"estimation_table: missing {path} (run the estimation step first)"
+        ) from None
     return data
 
 
