@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import itertools
 import re
 import socket
 import subprocess
@@ -15,6 +16,7 @@ import pytest
 from multipih.exceptions import DataFormatError
 from multipih.experiment.episode import Episode, EpisodeRecorder
 from multipih.sim import InitialDeviation, Outcome, OutcomeKind, PoseIncrement, Sim
+from multipih.viewer import monitor_track as mt
 from multipih.viewer import timeline as tl
 from multipih.viewer.scene import SceneModel, _box, _cylinder
 
@@ -62,6 +64,49 @@ def viewer_episodes(tiny_wrist_sim: Sim, tmp_path_factory: pytest.TempPathFactor
 @pytest.fixture(scope="module")
 def staged(viewer_episodes: Path) -> Episode:
     return Episode.load(viewer_episodes / "a_staged.npz")
+
+
+#: the test episode's monitor track: (first frame, state, posterior of it); frames 0–29 none
+MONITOR_RUNS = ((30, "touch", 0.81), (60, "tilted", 0.93), (120, "aligned", 0.88))
+
+
+def with_test_monitor(ep: Episode) -> Episode:
+    """``ep`` with a monitor track: no reading for 30 frames, then touch, tilted from stage 2
+    on, aligned from stage 3 on, seated for the last fifth, each with its own posterior."""
+    from multipih.monitoring.labels import STATE_NAMES
+
+    names = list(STATE_NAMES)
+    n = ep.n_steps
+    runs = (*MONITOR_RUNS, (n - n // 5, "seated", 0.97))
+    states = np.full(n, -1)
+    proba = np.zeros((n, len(names)))
+    for i, (k0, name, p) in enumerate(runs):
+        k1 = runs[i + 1][0] if i + 1 < len(runs) else n
+        s = names.index(name)
+        states[k0:k1] = s
+        proba[k0:k1] = (1.0 - p) / (len(names) - 1)
+        proba[k0:k1, s] = p
+    return ep.with_monitor(
+        states,
+        proba,
+        names,
+        source="packaged",
+        monitor_agreement=0.875,
+        monitor_scored_steps=40,
+        monitor_stage_conflict=0.05,
+        monitor_conflicts="stage2:free=2",
+        monitor_us_median=210.0,
+    )
+
+
+@pytest.fixture(scope="session")
+def monitor_episodes(viewer_episodes: Path) -> Path:
+    """A folder with the staged episode carrying a monitor track (:func:`with_test_monitor`)."""
+    folder = viewer_episodes.parent / "monitor_episodes"
+    folder.mkdir(exist_ok=True)
+    ep = with_test_monitor(Episode.load(viewer_episodes / "a_staged.npz"))
+    ep.save(folder / "c_monitor.npz")
+    return folder
 
 
 def _scene(ep: Episode) -> SceneModel:
@@ -285,3 +330,107 @@ def test_export_html_is_self_contained(staged: Episode, tmp_path: Path) -> None:
     assert urls <= {"http://www.w3.org"}, urls  # SVG namespaces only: nothing to fetch
     refs = re.findall(r"<(?:script|link)[^>]*?(?:src|href)=\"([^\"]{0,40})", html)
     assert all(r.startswith("data:") for r in refs), refs  # inline data only
+
+
+def test_monitor_segments_are_the_runs_of_one_state_with_the_no_reading_stretch() -> None:
+    t = np.arange(8) * 0.5
+    segs = mt.monitor_segments(np.array([-1, -1, 0, 0, 3, 3, 3, 1]), t)
+    assert [(sg.state, sg.k0, sg.k1) for sg in segs] == [
+        (-1, 0, 2),
+        (0, 2, 4),
+        (3, 4, 7),
+        (1, 7, 8),
+    ]
+    assert [(sg.t0_s, sg.t1_s) for sg in segs] == [(0, 1), (1, 2), (2, 3.5), (3.5, 3.5)]
+    assert mt.monitor_segments(np.zeros(0), np.zeros(0)) == []
+    with pytest.raises(DataFormatError, match="one state per frame"):
+        mt.monitor_segments(np.zeros(3), t)
+
+
+def test_no_monitor_track_without_a_monitor(staged: Episode) -> None:
+    from multipih.viewer.story import EpisodeStory
+
+    story = EpisodeStory(staged)
+    assert mt.MonitorTrack.of(staged) is None and story.monitor is None
+    assert story.payload["monitor"] is None
+    assert "monitor" not in story.readout_html(50)
+    assert "Contact-state monitor" not in tl.summary_markdown(staged.meta, staged.n_steps)
+
+
+def test_the_monitor_track_segments_colours_and_posterior(monitor_episodes: Path) -> None:
+    ep = Episode.load(monitor_episodes / "c_monitor.npz")
+    track = mt.MonitorTrack.of(ep)
+    assert track is not None and track.source == "packaged" and track.has_no_reading
+    n = ep.n_steps
+    names = ["no reading", "touch", "tilted", "aligned", "seated"]
+    assert [track.names[sg.state] if sg.state >= 0 else "no reading" for sg in track.segments] == (
+        names
+    )
+    assert [sg.k0 for sg in track.segments] == [0, 30, 60, 120, n - n // 5]
+    assert track.segments[-1].k1 == n and track.segments[0].t0_s == ep["t_s"][0]
+    assert len(set(track.colors)) == len(track.names)  # one colour per state
+    assert track.colors[track.names.index("tilted")] == mt.MONITOR_STATE_COLORS["tilted"]
+    assert np.isnan(track.chosen_proba[:30]).all()
+    assert track.chosen_proba[90] == pytest.approx(0.93)
+    payload = tl.story_payload(ep, "c")["monitor"]
+    assert payload["has_no_reading"] and payload["no_reading"]["name"] == mt.NO_READING
+    assert [st["name"] for st in payload["states"]] == track.names
+    seg = payload["segments"]
+    assert [sg["s"] for sg in seg] == [sg.state for sg in track.segments]
+    assert seg[0]["s"] == -1 and seg[0]["k1"] == 30
+    assert all(a["t1"] == b["t0"] for a, b in itertools.pairwise(seg))
+    assert len(payload["p"]) == len(payload["s"]) == len(tl.story_payload(ep)["t"])
+    assert payload["p"][0] is None and payload["p"][90] == pytest.approx(0.93)
+    assert "packaged" in payload["title"]
+
+
+def test_the_readout_and_summary_name_the_monitor(monitor_episodes: Path) -> None:
+    from multipih.viewer.story import EpisodeStory
+
+    story = EpisodeStory(Episode.load(monitor_episodes / "c_monitor.npz"))
+
+    def text(k: int) -> str:
+        return re.sub(r"<[^>]+>", "", story.readout_html(k))
+
+    assert "monitor: no reading yet" in text(10)
+    assert "monitor: touch (0.81)" in text(40)
+    assert "monitor: tilted (0.93)" in text(90)
+    assert "stage conflict" not in text(90)  # the test's stage names are not the strategy's
+    md = tl.summary_markdown(story.ep.meta, story.ep.n_steps)
+    assert "**Contact-state monitor**" in md and "source: `packaged`" in md
+    assert "87.5 % of 40 scored steps" in md
+    assert "outside the strategy's stage: 5.0 % (stage2: free 2)" in md
+    assert "median 210 µs" in md
+
+
+def test_a_state_outside_the_stage_is_a_stage_conflict() -> None:
+    names = ["free", "touch", "constrained", "tilted", "aligned", "seated"]
+    proba = np.eye(6)[[0, 3, 3]]
+    track = mt.MonitorTrack(names, np.array([0, 3, 3]), proba, np.arange(3.0), {"source": "f"})
+    assert track.outside_stage(0, "stage2") and not track.outside_stage(1, "stage2")
+    assert not track.outside_stage(0, "done")  # any state in the other phases
+    line = re.sub(r"<[^>]+>", "", track.readout_html(0, "stage2", "S2 estimation"))
+    assert line.endswith(
+        "monitor: free (1.00) · stage conflict (S2 estimation expects constrained, tilted)"
+    )
+    with pytest.raises(DataFormatError, match="state indices in"):
+        mt.MonitorTrack(names, np.array([0, 6, 3]), proba, np.arange(3.0))
+    with pytest.raises(DataFormatError, match="expected state"):
+        mt.MonitorTrack(names, np.array([0, 3]), proba, np.arange(3.0))
+    assert mt.state_colors(["free", "x", "y"]) == ["#56b4e9", *mt.OTHER_STATE_COLORS[:2]]
+    assert mt.conflict_counts("stage2:free=3;stage3:touch=1;junk") == {
+        "stage2": [("free", 3)],
+        "stage3": [("touch", 1)],
+    }
+
+
+def test_a_flickering_track_is_drawn_from_the_plots_frames() -> None:
+    n = 3 * mt.MAX_SEGMENTS
+    state = np.arange(n) % 2  # a new run every frame
+    track = mt.MonitorTrack(["a", "b"], state, np.eye(2)[state], np.arange(n) * 0.01)
+    assert len(track.segments) == n
+    idx = tl.plot_indices(n, 1000)
+    seg = track.payload(idx)["segments"]
+    assert len(seg) <= idx.size
+    assert seg[0]["k0"] == 0 and seg[-1]["k1"] == n
+    assert all(a["k1"] == b["k0"] and a["t1"] == b["t0"] for a, b in itertools.pairwise(seg))

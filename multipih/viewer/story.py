@@ -14,6 +14,7 @@ import numpy as np
 from multipih.experiment.episode import Episode
 from multipih.viewer import timeline as tl
 from multipih.viewer.draw import PEG_STATE_RGB, seated_depth_m
+from multipih.viewer.monitor_track import MonitorTrack
 from multipih.viewer.scene import PEG_STATE_NAMES
 
 BRANCHES = {-1: "none", 0: "impedance", 1: "GMR"}
@@ -51,6 +52,8 @@ class EpisodeStory:
         self.estimates = tl.tilt_estimates(meta)  # (t_s, θ̂) in time order
         self._est_t = np.array([te for te, _ in self.estimates], dtype=float)
         self.seated_m = seated_depth_m(meta)
+        #: the in-loop contact-state monitor's track (None: the episode has none)
+        self.monitor = MonitorTrack.of(ep)
         self.key = key
         self._payload: dict[str, Any] | None = None
 
@@ -137,6 +140,10 @@ class EpisodeStory:
                 if np.any(peg_states == s)
             )
             lines.append(f"pegs {marks} {counts}")
+        if self.monitor is not None:
+            lines.append(
+                self.monitor.readout_html(k, sp.name if sp else "", sp.short if sp else "")
+            )
         here = self.event_at(k)
         if here:
             lines.append(f"▼ <b>at: {e(here)}</b>")

@@ -17,6 +17,7 @@ import numpy as np
 from multipih.exceptions import DataFormatError
 from multipih.experiment.episode import FORMAT, READ_ERRORS, Episode
 from multipih.experiment.runner import decode_record
+from multipih.viewer.monitor_track import MonitorTrack, monitor_summary_lines
 
 MAX_PLOT_POINTS = 2000
 
@@ -381,7 +382,8 @@ def _json_floats(a: np.ndarray, digits: int = 5) -> list[float | None]:
 
 def story_payload(ep: Episode, key: str = "", max_points: int = MAX_PLOT_POINTS) -> dict[str, Any]:
     """What the story panel draws (JSON-able): the plots (without the stage index, which the
-    bands show), the stage spans, the named events, and the decimated frames' times."""
+    bands show), the stage spans, the named events, the decimated frames' times, and the
+    contact-state monitor's track (:class:`MonitorTrack`; None without one)."""
     idx = plot_indices(ep.n_steps, max_points)
     t_all = np.asarray(ep["t_s"], dtype=float)
     names = list(ep.meta.get("stage_names") or [])
@@ -402,6 +404,7 @@ def story_payload(ep: Episode, key: str = "", max_points: int = MAX_PLOT_POINTS)
             }
         )
     n = ep.n_steps
+    track = MonitorTrack.of(ep)
     return {
         "id": f"{key}:{n}:{t_all[-1] if n else 0:.6f}",
         "n": n,
@@ -425,6 +428,7 @@ def story_payload(ep: Episode, key: str = "", max_points: int = MAX_PLOT_POINTS)
         ],
         "events": [{"t": m.t_s, "k": m.frame, "kind": m.kind, "name": m.name} for m in marks],
         "slider_bands": bands_css(spans, 0, max(n - 1, 1)),
+        "monitor": track.payload(idx) if track is not None else None,
     }
 
 
@@ -452,7 +456,8 @@ def _in_degrees(key: str, value: Any) -> tuple[str, Any]:
 
 
 def summary_markdown(meta: dict[str, Any], n_steps: int) -> str:
-    """The config and outcome panel: outcome, provenance, truth, stages, events, configs."""
+    """The config and outcome panel: outcome, provenance, truth, stages, events, the
+    contact-state monitor (if the episode has one), configs."""
     out = meta.get("outcome") or {}
     set_name = (meta.get("set") or {}).get("name", "?")
     lines = [
@@ -487,6 +492,9 @@ def summary_markdown(meta: dict[str, Any], n_steps: int) -> str:
         )
     if len(events) > 30:
         lines.append(f"- … {len(events) - 30} more")
+    mon = meta.get("monitor")
+    if isinstance(mon, dict):
+        lines += ["", *monitor_summary_lines(mon)]
     lines += [
         "",
         "**Controller**",
