@@ -14,7 +14,13 @@ server (:func:`multipih.viewer.server.run_javascript`); the data comes per episo
   recorded frame and the recording's frame period; a floating panel follows viser's play bar
   (its ``role=slider`` element's ``aria-valuenow``) and a click seeks it through its time box.
 
-``window.multipihStory.state`` (frame, time, plots drawn, seeks sent) is for tests.
+An episode with the contact-state monitor's track (``payload.monitor``) gets one more strip
+under the stage strip, on the plots' time axis: the monitor's state as a colour per run (the
+"no reading" stretch hatched), that state's posterior as a line below it, and a legend
+(``.ms-monitor`` with ``data-segments``).
+
+``window.multipihStory.state`` (frame, time, plots drawn, monitor runs drawn, seeks
+sent) is for tests.
 """
 
 from __future__ import annotations
@@ -25,11 +31,13 @@ SOURCE = r"""
   var S = window.multipihStory;
   if (!S) {
     S = window.multipihStory = {
-      state: { k: -1, t: NaN, plots: 0, seeks: 0, mode: "", payload: "" },
+      state: { k: -1, t: NaN, plots: 0, monitor: 0, seeks: 0, mode: "", payload: "" },
       cfg: null,
       timer: null,
     };
   }
+  // the monitor's "no reading" stretch: grey with diagonal hatching (legend and strip)
+  var HATCH = "repeating-linear-gradient(45deg,#9a9a9a 0 1px,#e6e6e6 1px 3px)";
   var CSS = [
     ".multipih-story{font:11px/1.3 sans-serif;color:#333;user-select:none}",
     ".multipih-story .ms-plot{position:relative;margin:2px 0 6px 0;cursor:crosshair}",
@@ -44,6 +52,7 @@ SOURCE = r"""
     ".multipih-story .ms-events li.ms-passed{color:#777}",
     ".multipih-story .ms-legend span{margin-right:8px;white-space:nowrap}",
     ".multipih-story .ms-legend i{display:inline-block;width:10px;height:8px;margin-right:3px}",
+    ".multipih-story .ms-legend i.ms-none{background:" + HATCH + "}",
     "#multipih-story-panel{position:fixed;z-index:4;top:8px;right:8px;width:390px;",
     "max-height:calc(100vh - 70px);overflow-y:auto;background:#fffffff2;border:1px solid #bbb;",
     "border-radius:6px;padding:6px 8px;box-shadow:0 1px 6px #0003}",
@@ -191,22 +200,32 @@ SOURCE = r"""
     var w = Math.max(c.clientWidth || 0, 200);
     var views = [];
     var strip = { title: "Stages", series: [], range: [0, 1], strip: true };
-    var all = [strip].concat(P.plots);
+    var M = P.monitor || null;
+    var track = M ? { title: M.title, series: [], range: [0, 1], monitor: true } : null;
+    var all = [strip].concat(track ? [track] : [], P.plots);
     all.forEach(function (plot, pi) {
       var wrap = el("div", "ms-plot", c);
       wrap.dataset.plot = String(pi);
       var cv = el("canvas", "", wrap);
-      var box = {
-        w: w, h: plot.strip ? 34 : Math.round(w / 2.3), l: plot.strip ? 6 : 42, r: 8,
-        t: plot.strip ? 14 : 16, b: plot.strip ? 4 : 14, t0: P.t0, t1: P.t1,
-      };
-      if (plot.strip) drawStrip(cv, P, box); else drawPlot(cv, plot, P, box);
+      // the monitor's track: the time axis of the plots (l, r), a state lane, a posterior lane
+      var box = plot.strip ? { w: w, h: 34, l: 6, r: 8, t: 14, b: 4 }
+        : plot.monitor ? { w: w, h: 68, l: 42, r: 8, t: 16, b: 4 }
+        : { w: w, h: Math.round(w / 2.3), l: 42, r: 8, t: 16, b: 14 };
+      box.t0 = P.t0;
+      box.t1 = P.t1;
+      if (plot.strip) drawStrip(cv, P, box);
+      else if (plot.monitor) drawMonitor(cv, P, box);
+      else drawPlot(cv, plot, P, box);
       var cur = el("div", "ms-cursor", wrap);
       cur.style.top = box.t + "px";
       cur.style.height = box.h - box.t - box.b + "px";
       cur.style.display = "none";
       var tip = el("div", "ms-tip", wrap);
-      if (!plot.strip) legend(plot, wrap);
+      if (plot.monitor) {
+        wrap.classList.add("ms-monitor");
+        wrap.dataset.segments = String(M.segments.length);
+        monitorLegend(M, wrap);
+      } else if (!plot.strip) legend(plot, wrap);
       views.push({ box: box, cur: cur, cv: cv });
       cv.addEventListener("click", function (e) {
         var r = cv.getBoundingClientRect();
@@ -218,7 +237,8 @@ SOURCE = r"""
         var t = T(box, x);
         var txt = "t = " + t.toFixed(2) + " s";
         var i = nearest(P.t, t);
-        if (!plot.strip) {
+        if (plot.monitor) txt += " · " + monitorText(M, i);
+        else if (!plot.strip) {
           plot.series.forEach(function (se) {
             var v = se.y[i];
             if (v !== null && isFinite(v)) txt += " · " + se.name + " " + fmt(v);
@@ -249,7 +269,126 @@ SOURCE = r"""
       return li;
     });
     S.state.plots = P.plots.length;
+    S.state.monitor = M ? M.segments.length : 0;
     return { views: views, items: items, P: P, k: -2 };
+  }
+
+  // the monitor's state at decimated frame i, and its posterior: "monitor tilted (0.93)"
+  function monitorText(M, i) {
+    var s = M.s[i], p = M.p[i];
+    if (s < 0) return "monitor: " + M.no_reading.name;
+    return "monitor: " + M.states[s].name + (p === null ? "" : " (" + p.toFixed(2) + ")");
+  }
+
+  function monitorLegend(M, parent) {
+    var lg = el("div", "ms-legend ms-monitor-legend", parent);
+    M.states.forEach(function (st) {
+      var sp = el("span", "", lg);
+      sp.dataset.state = st.name;
+      el("i", "", sp).style.background = st.color;
+      sp.appendChild(document.createTextNode(st.name));
+    });
+    if (M.has_no_reading) {
+      var sp = el("span", "", lg);
+      sp.dataset.state = M.no_reading.name;
+      el("i", "ms-none", sp);
+      sp.appendChild(document.createTextNode(M.no_reading.name));
+    }
+    var sp = el("span", "", lg);
+    var line = el("i", "", sp);
+    line.style.height = "0";
+    line.style.borderTop = "1.5px solid #222";
+    line.style.verticalAlign = "middle";
+    sp.appendChild(document.createTextNode("posterior of the state"));
+  }
+
+  // the monitor's track: a lane of its state's colour per run (the "no reading" stretch
+  // hatched), under it a lane with the posterior of that state (0 to 1) over the stage bands
+  function drawMonitor(cv, P, box) {
+    var M = P.monitor;
+    var dpr = window.devicePixelRatio || 1;
+    cv.width = Math.round(box.w * dpr);
+    cv.height = Math.round(box.h * dpr);
+    cv.style.height = box.h + "px";
+    var g = cv.getContext("2d");
+    g.setTransform(dpr, 0, 0, dpr, 0, 0);
+    g.clearRect(0, 0, box.w, box.h);
+    var x0 = box.l, x1 = box.w - box.r;
+    var top = box.t, mid = top + 16, ptop = mid + 4, bot = box.h - box.b;
+    M.segments.forEach(function (sg) {
+      var xa = X(box, sg.t0), xb = Math.max(X(box, sg.t1), xa + 0.5);
+      if (sg.s < 0) {
+        g.fillStyle = "#e6e6e6";
+        g.fillRect(xa, top, xb - xa, mid - top);
+        g.save();
+        g.beginPath(); g.rect(xa, top, xb - xa, mid - top); g.clip();
+        g.strokeStyle = "#9a9a9a";
+        g.lineWidth = 1;
+        for (var x = xa - (mid - top); x < xb; x += 4) {
+          g.beginPath(); g.moveTo(x, mid); g.lineTo(x + (mid - top), top); g.stroke();
+        }
+        g.restore();
+      } else {
+        g.fillStyle = M.states[sg.s].color;
+        g.fillRect(xa, top, xb - xa, mid - top);
+      }
+    });
+    g.strokeStyle = "#999";
+    g.lineWidth = 1;
+    g.strokeRect(x0 + 0.5, top + 0.5, x1 - x0 - 1, mid - top - 1);
+    // the posterior lane: stage bands, time grid, 0 and 1
+    P.stages.forEach(function (s) {
+      g.fillStyle = s.color;
+      g.globalAlpha = 0.13;
+      var xa = X(box, s.t0), xb = X(box, s.t1);
+      g.fillRect(xa, ptop, Math.max(xb - xa, 1), bot - ptop);
+      g.globalAlpha = 1;
+    });
+    g.strokeStyle = "#e3e3e3";
+    niceTicks(box.t0, box.t1, 6).forEach(function (v) {
+      var x = Math.round(X(box, v)) + 0.5;
+      g.beginPath(); g.moveTo(x, ptop); g.lineTo(x, bot); g.stroke();
+    });
+    g.strokeStyle = "#999";
+    g.strokeRect(x0 + 0.5, ptop + 0.5, x1 - x0 - 1, bot - ptop - 1);
+    g.fillStyle = "#555";
+    g.font = "10px sans-serif";
+    g.textAlign = "right";
+    g.textBaseline = "middle";
+    g.fillText("state", x0 - 3, (top + mid) / 2);
+    g.fillText("p", x0 - 14, (ptop + bot) / 2);
+    g.textBaseline = "top";
+    g.fillText("1", x0 - 3, ptop);
+    g.textBaseline = "bottom";
+    g.fillText("0", x0 - 3, bot);
+    function Y(p) { return bot - 1 - p * (bot - ptop - 2); }
+    g.save();
+    g.beginPath(); g.rect(x0, ptop, x1 - x0, bot - ptop); g.clip();
+    g.strokeStyle = "#222";
+    g.lineWidth = 1;
+    g.beginPath();
+    var pen = false;
+    for (var i = 0; i < P.t.length; i++) {
+      var p = M.p[i];
+      if (p === null || !isFinite(p)) { pen = false; continue; }
+      var x = X(box, P.t[i]), y = Y(p);
+      if (pen) g.lineTo(x, y); else { g.moveTo(x, y); pen = true; }
+    }
+    g.stroke();
+    g.restore();
+    // event marks over both lanes
+    g.strokeStyle = "#333";
+    P.events.forEach(function (ev) {
+      var x = Math.round(X(box, ev.t)) + 0.5;
+      g.setLineDash([2, 3]);
+      g.beginPath(); g.moveTo(x, ptop); g.lineTo(x, bot); g.stroke();
+      g.setLineDash([]);
+    });
+    g.fillStyle = "#222";
+    g.font = "bold 11px sans-serif";
+    g.textAlign = "left";
+    g.textBaseline = "top";
+    g.fillText(M.title, box.l, 1);
   }
 
   function drawStrip(cv, P, box) {
