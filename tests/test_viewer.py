@@ -66,22 +66,33 @@ def staged(viewer_episodes: Path) -> Episode:
     return Episode.load(viewer_episodes / "a_staged.npz")
 
 
-#: the test episode's monitor track: (first frame, state, posterior of it); frames 0–29 none
-MONITOR_RUNS = ((30, "touch", 0.81), (60, "tilted", 0.93), (120, "aligned", 0.88))
+#: the test episode's monitor track: (where each run starts, as a fraction of the frames; the
+#: state; its posterior); no reading before the first
+MONITOR_RUNS = (
+    (0.1, "touch", 0.81),
+    (0.3, "tilted", 0.93),
+    (0.55, "aligned", 0.88),
+    (0.8, "seated", 0.97),
+)
+
+
+def monitor_run_frames(n: int) -> list[int]:
+    """The first frame of each of :data:`MONITOR_RUNS` in an episode of ``n`` frames."""
+    return [int(f * n) for f, _, _ in MONITOR_RUNS]
 
 
 def with_test_monitor(ep: Episode) -> Episode:
-    """``ep`` with a monitor track: no reading for 30 frames, then touch, tilted from stage 2
-    on, aligned from stage 3 on, seated for the last fifth, each with its own posterior."""
+    """``ep`` with a monitor track (:data:`MONITOR_RUNS`): no reading for the first tenth, then
+    touch, tilted, aligned and seated, each with its own posterior."""
     from multipih.monitoring.labels import STATE_NAMES
 
     names = list(STATE_NAMES)
     n = ep.n_steps
-    runs = (*MONITOR_RUNS, (n - n // 5, "seated", 0.97))
+    starts = monitor_run_frames(n)
     states = np.full(n, -1)
     proba = np.zeros((n, len(names)))
-    for i, (k0, name, p) in enumerate(runs):
-        k1 = runs[i + 1][0] if i + 1 < len(runs) else n
+    for i, (_, name, p) in enumerate(MONITOR_RUNS):
+        k0, k1 = starts[i], starts[i + 1] if i + 1 < len(starts) else n
         s = names.index(name)
         states[k0:k1] = s
         proba[k0:k1] = (1.0 - p) / (len(names) - 1)
@@ -100,10 +111,9 @@ def with_test_monitor(ep: Episode) -> Episode:
 
 
 @pytest.fixture(scope="session")
-def monitor_episodes(viewer_episodes: Path) -> Path:
+def monitor_episodes(viewer_episodes: Path, tmp_path_factory: pytest.TempPathFactory) -> Path:
     """A folder with the staged episode carrying a monitor track (:func:`with_test_monitor`)."""
-    folder = viewer_episodes.parent / "monitor_episodes"
-    folder.mkdir(exist_ok=True)
+    folder = tmp_path_factory.mktemp("monitor_episodes")
     ep = with_test_monitor(Episode.load(viewer_episodes / "a_staged.npz"))
     ep.save(folder / "c_monitor.npz")
     return folder
@@ -366,21 +376,25 @@ def test_the_monitor_track_segments_colours_and_posterior(monitor_episodes: Path
     assert [track.names[sg.state] if sg.state >= 0 else "no reading" for sg in track.segments] == (
         names
     )
-    assert [sg.k0 for sg in track.segments] == [0, 30, 60, 120, n - n // 5]
+    starts = monitor_run_frames(n)
+    assert [sg.k0 for sg in track.segments] == [0, *starts]
     assert track.segments[-1].k1 == n and track.segments[0].t0_s == ep["t_s"][0]
     assert len(set(track.colors)) == len(track.names)  # one colour per state
     assert track.colors[track.names.index("tilted")] == mt.MONITOR_STATE_COLORS["tilted"]
-    assert np.isnan(track.chosen_proba[:30]).all()
-    assert track.chosen_proba[90] == pytest.approx(0.93)
-    payload = tl.story_payload(ep, "c")["monitor"]
+    assert np.isnan(track.chosen_proba[: starts[0]]).all()
+    k_tilted = (starts[1] + starts[2]) // 2
+    assert track.chosen_proba[k_tilted] == pytest.approx(0.93)
+    full = tl.story_payload(ep, "c")
+    payload = full["monitor"]
     assert payload["has_no_reading"] and payload["no_reading"]["name"] == mt.NO_READING
     assert [st["name"] for st in payload["states"]] == track.names
     seg = payload["segments"]
     assert [sg["s"] for sg in seg] == [sg.state for sg in track.segments]
-    assert seg[0]["s"] == -1 and seg[0]["k1"] == 30
+    assert seg[0]["s"] == -1 and seg[0]["k1"] == starts[0]
     assert all(a["t1"] == b["t0"] for a, b in itertools.pairwise(seg))
-    assert len(payload["p"]) == len(payload["s"]) == len(tl.story_payload(ep)["t"])
-    assert payload["p"][0] is None and payload["p"][90] == pytest.approx(0.93)
+    assert len(payload["p"]) == len(payload["s"]) == len(full["t"])
+    i = full["k"].index(k_tilted)  # every frame (fewer than the plots' 2000 points)
+    assert payload["p"][0] is None and payload["p"][i] == pytest.approx(0.93)
     assert "packaged" in payload["title"]
 
 
@@ -392,10 +406,12 @@ def test_the_readout_and_summary_name_the_monitor(monitor_episodes: Path) -> Non
     def text(k: int) -> str:
         return re.sub(r"<[^>]+>", "", story.readout_html(k))
 
-    assert "monitor: no reading yet" in text(10)
-    assert "monitor: touch (0.81)" in text(40)
-    assert "monitor: tilted (0.93)" in text(90)
-    assert "stage conflict" not in text(90)  # the test's stage names are not the strategy's
+    starts = monitor_run_frames(story.ep.n_steps)
+    k_tilted = (starts[1] + starts[2]) // 2
+    assert "monitor: no reading yet" in text(0)
+    assert "monitor: touch (0.81)" in text(starts[0])
+    assert "monitor: tilted (0.93)" in text(k_tilted)
+    assert "stage conflict" not in text(k_tilted)  # the test's stages are not the strategy's
     md = tl.summary_markdown(story.ep.meta, story.ep.n_steps)
     assert "**Contact-state monitor**" in md and "source: `packaged`" in md
     assert "87.5 % of 40 scored steps" in md

@@ -19,7 +19,11 @@ from urllib.parse import urlparse
 import numpy as np
 import pytest
 
-from tests.test_viewer import viewer_episodes  # noqa: F401  (the session fixture)
+from tests.test_viewer import (  # noqa: F401  (the session fixtures)
+    monitor_episodes,
+    monitor_run_frames,
+    viewer_episodes,
+)
 
 CHROMIUM = "/usr/bin/chromium"
 CHROMIUM_FLAGS = [
@@ -436,6 +440,152 @@ def test_the_picker_switches_episodes(viewer: Any, browser: Browser) -> None:
     assert "aborted" in viewer.summary.content
     picker = page.locator(f"[id='{viewer.picker._impl.uuid}']")
     wait_for(lambda: "aborted" in picker.input_value(), what="the picker to show the new label")
+
+
+@pytest.fixture(scope="module")
+def monitor_viewer(monitor_episodes: Path) -> Iterator[Any]:  # noqa: F811
+    from multipih.viewer.app import EpisodeViewer
+
+    v = EpisodeViewer(monitor_episodes, port=0)
+    yield v
+    v.close()
+
+
+def _watch(page: Any, b: Browser) -> None:
+    page.on("console", lambda m: b.console_errors.append(m.text) if m.type == "error" else None)
+    page.on("pageerror", lambda e: b.console_errors.append(f"page error: {e}"))
+
+
+@pytest.fixture(scope="module")
+def monitor_page(monitor_viewer: Any, browser: Browser) -> Iterator[Any]:
+    """A second tab (the same browser, its requests watched) on the episode with a monitor."""
+    page = browser.page.context.new_page()
+    page.set_default_timeout(90_000)
+    _watch(page, browser)
+    page.goto(monitor_viewer.url)
+    yield page
+    page.close()
+
+
+def _rgb(color: str) -> np.ndarray:
+    return np.array([int(color[i : i + 2], 16) for i in (1, 3, 5)])
+
+
+def _track_pixels(page: Any, root: str, xs: list[float], y: float) -> list[list[int]]:
+    """The RGBA of the monitor track's canvas (under ``root``) at CSS pixels (x, y)."""
+    return page.evaluate(
+        """([root, xs, y]) => {
+          const cv = document.querySelector(root + ' .ms-monitor canvas');
+          const d = window.devicePixelRatio || 1, g = cv.getContext('2d');
+          return xs.map(x => Array.from(g.getImageData(Math.round(x * d), Math.round(y * d),
+            1, 1).data));
+        }""",
+        [root, xs, y],
+    )
+
+
+#: the track's state lane: 16 px below the canvas's top (under the title), 16 px high
+STATE_LANE_Y = 24.0
+
+
+def _check_track(page: Any, root: str, track: Any, x_of: Callable[[float], float]) -> None:
+    """The track under ``root`` has every run of ``track`` and its legend: a run's middle has
+    its state's colour, the no-reading stretch is hatched grey."""
+    mon = page.locator(f"{root} .ms-monitor")
+    assert mon.count() == 1
+    assert mon.get_attribute("data-segments") == str(len(track.segments))
+    legend = mon.locator(".ms-monitor-legend [data-state]")
+    want = [*track.names, "no reading"] if track.has_no_reading else track.names
+    assert legend.evaluate_all("els => els.map(e => e.dataset.state)") == want
+    assert all(name in mon.inner_text() for name in want)
+    for sg in track.segments:
+        xa, xb = x_of(sg.t0_s), x_of(sg.t1_s)
+        assert xb - xa > 8, "a run too narrow to test"
+        if sg.state >= 0:
+            (rgba,) = _track_pixels(page, root, [(xa + xb) / 2], STATE_LANE_Y)
+            color = track.colors[sg.state]
+            assert np.abs(np.array(rgba[:3]) - _rgb(color)).max() < 12, (sg, rgba, color)
+            assert rgba[3] == 255, (sg, rgba)
+            continue
+        px = np.array(_track_pixels(page, root, list(np.arange(xa + 2, xb - 2)), STATE_LANE_Y))
+        assert (px[:, :3].max(axis=1) - px[:, :3].min(axis=1) < 12).all(), px  # grey
+        assert px[:, 0].min() < 190 and px[:, 0].max() > 215, px  # hatched: dark lines on light
+
+
+def test_the_monitor_track_shows_its_states_legend_and_readout(
+    monitor_viewer: Any, monitor_page: Any, browser: Browser
+) -> None:
+    # the episode without a monitor has no track
+    _wait_story(browser.page, "s.plots >= 5")
+    assert browser.page.locator(".multipih-story-root .ms-monitor").count() == 0
+    assert _story(browser.page)["monitor"] == 0
+    page = monitor_page
+    viewer = monitor_viewer
+    wait_for(lambda: len(viewer.server.get_clients()) > 0, what="the second tab to connect")
+    _wait_story(page, "s.monitor > 0 && s.k >= 0")
+    track = viewer.story.monitor
+    assert track is not None and _story(page)["monitor"] == len(track.segments) == 5
+    assert page.locator(".multipih-story-root canvas").count() == 7, "strip, track, five plots"
+    _check_track(page, ".multipih-story-root", track, lambda t: _plot_x(page, 1, t))
+    page.locator(".multipih-readout", has_text="monitor: no reading yet").wait_for()
+    # at a frame in the tilted run: the readout names it, the track's cursor is there
+    starts = monitor_run_frames(viewer.episode.n_steps)
+    k = (starts[1] + starts[2]) // 2
+    viewer.slider.value = k
+    _wait_story(page, f"s.k == {k}")
+    page.locator(".multipih-readout", has_text="monitor: tilted (0.93)").wait_for()
+    cur = _cursors(page)
+    assert len(cur) == 7
+    assert cur[1] == pytest.approx(_plot_x(page, 1, float(viewer.episode["t_s"][k])), abs=1.5)
+
+
+def test_the_export_keeps_the_monitor_track(
+    monitor_viewer: Any, browser: Browser, tmp_path: Path
+) -> None:
+    from multipih.experiment.episode import Episode
+    from multipih.viewer.export import export_html
+
+    ep = Episode.load(monitor_viewer.entries[0].path)
+    out = export_html(ep, tmp_path / "monitor.html", fps=5)
+    page = browser.page.context.new_page()
+    page.set_default_timeout(120_000)
+    _watch(page, browser)
+    blocked: list[str] = []
+
+    def route(r: Any) -> None:
+        if r.request.url.startswith(("file:", "data:", "blob:")):
+            r.continue_()
+        else:
+            blocked.append(r.request.url)
+            r.abort()
+
+    page.route("**/*", route)
+    try:
+        page.goto(out.resolve().as_uri())
+        _wait_story(page, "s.mode == 'export' && s.monitor > 0 && s.k >= 0", 120_000)
+        panel = page.locator("#multipih-story-panel")
+        assert panel.locator("canvas").count() == 7
+        track = monitor_viewer.story.monitor
+        cv = panel.locator(".ms-monitor canvas")
+        cv.scroll_into_view_if_needed()
+        w = float(cv.evaluate("c => c.clientWidth"))
+        t0, t1 = float(ep["t_s"][0]), float(ep["t_s"][-1])
+
+        def x_of(t: float) -> float:
+            return 42 + (t - t0) / (t1 - t0) * (w - 42 - 8)
+
+        _check_track(page, "#multipih-story-panel", track, x_of)
+        panel.locator(".multipih-readout", has_text="monitor: no reading yet").wait_for()
+        # a click in the tilted run seeks the play bar there; the readout follows
+        tilted = next(
+            sg for sg in track.segments if sg.state >= 0 and track.names[sg.state] == "tilted"
+        )
+        cv.click(position={"x": x_of(0.5 * (tilted.t0_s + tilted.t1_s)), "y": STATE_LANE_Y})
+        _wait_story(page, "s.seeks >= 1", 60_000)
+        panel.locator(".multipih-readout", has_text="monitor: tilted (0.93)").wait_for()
+        assert not blocked, blocked
+    finally:
+        page.close()
 
 
 def test_no_request_leaves_loopback(browser: Browser) -> None:

@@ -356,12 +356,11 @@ SOURCE = r"""
     g.textAlign = "right";
     g.textBaseline = "middle";
     g.fillText("state", x0 - 3, (top + mid) / 2);
-    g.fillText("p", x0 - 14, (ptop + bot) / 2);
-    g.textBaseline = "top";
-    g.fillText("1", x0 - 3, ptop);
-    g.textBaseline = "bottom";
-    g.fillText("0", x0 - 3, bot);
-    function Y(p) { return bot - 1 - p * (bot - ptop - 2); }
+    // 0 and 1 a few pixels inside the lane, clear of its border
+    function Y(p) { return bot - 4 - p * (bot - ptop - 8); }
+    g.fillText("p", x0 - 16, (ptop + bot) / 2);
+    g.fillText("1", x0 - 3, Y(1));
+    g.fillText("0", x0 - 3, Y(0));
     g.save();
     g.beginPath(); g.rect(x0, ptop, x1 - x0, bot - ptop); g.clip();
     g.strokeStyle = "#222";
