@@ -1,7 +1,11 @@
-"""Screenshots of the episode viewer in stages 1, 2 and 3 (docs/img/viewer_stage{1,2,3}.png).
+"""Screenshots of the episode viewer in stages 1, 2 and 3 (docs/img/viewer_stage{1,2,3}.png),
+and of the contact-state monitor's track (docs/img/viewer_monitor_track.png).
 
     multipih demo --out out                       # a Q1 episode (seed 0)
     python docs/figures/make_viewer_screenshots.py out/episode_Q1_seed0.npz
+
+    multipih experiment pipeline --sets Q1 --trials 1 --monitor --out pipe   # with the track
+    python docs/figures/make_viewer_screenshots.py pipe/episodes/Q1_ur5e_000.npz --monitor-track
 
 Headless Debian chromium (``/usr/bin/chromium``) through the playwright package. The frames come
 from the episode's own stage spans and events: late in stage 1 (pegs touching), just after
@@ -43,12 +47,28 @@ def stage_frames(viewer: object) -> dict[int, tuple[int, str, bool]]:
     return {1: (k1, "front", False), 2: (k2, "front", False), 3: (n - 1, CAMERA3, True)}
 
 
+def monitor_frame(viewer: object) -> int:
+    """A frame for the monitor's track: 90 % into stage 1 (the pegs touching, the monitor
+    constrained; the cursor right of the stage strip's label)."""
+    story = viewer.story  # type: ignore[attr-defined]
+    if story.monitor is None:
+        raise SystemExit("--monitor-track: the episode has no monitor track (pipeline --monitor)")
+    spans = {sp.name: sp for sp in story.spans}
+    s1 = spans.get("stage1") or story.spans[0]
+    return s1.k0 + int(0.9 * (s1.k1 - s1.k0))
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("episode", type=Path, help="an episode file (multipih demo --out DIR)")
     ap.add_argument("--out", type=Path, default=HERE.parent / "img", help="output folder")
     ap.add_argument("--width", type=int, default=1200)
     ap.add_argument("--height", type=int, default=760)
+    ap.add_argument(
+        "--monitor-track",
+        action="store_true",
+        help="only the screenshot of the monitor's track (an episode of pipeline --monitor)",
+    )
     args = ap.parse_args()
 
     from playwright.sync_api import sync_playwright
@@ -56,7 +76,10 @@ def main() -> None:
     from multipih.viewer.app import EpisodeViewer
 
     viewer = EpisodeViewer(args.episode, port=0)
-    frames = stage_frames(viewer)
+    if args.monitor_track:
+        frames = {0: (monitor_frame(viewer), "front", False)}
+    else:
+        frames = stage_frames(viewer)
     args.out.mkdir(parents=True, exist_ok=True)
     with sync_playwright() as pw:
         ctx = pw.chromium.launch_persistent_context(
@@ -83,9 +106,13 @@ def main() -> None:
             if close.count():
                 close.first.click()
                 time.sleep(1.0)
-            path = args.out / f"viewer_stage{stage}.png"
+            if stage == 0:
+                page.locator(".multipih-story-root .ms-monitor").scroll_into_view_if_needed()
+                time.sleep(1.0)
+            name = "viewer_monitor_track" if stage == 0 else f"viewer_stage{stage}"
+            path = args.out / f"{name}.png"
             page.screenshot(path=str(path))
-            print(f"stage {stage}: frame {k}, camera {camera}: {path}")
+            print(f"{name}: frame {k}, camera {camera}: {path}")
         ctx.close()
     viewer.close()
 
