@@ -442,8 +442,10 @@ def test_the_picker_switches_episodes(viewer: Any, browser: Browser) -> None:
     wait_for(lambda: "aborted" in picker.input_value(), what="the picker to show the new label")
 
 
-@pytest.fixture(scope="module")
+@pytest.fixture
 def monitor_viewer(monitor_episodes: Path) -> Iterator[Any]:  # noqa: F811
+    """A second viewer, on the episode with a monitor track (closed after its test: every open
+    page costs software WebGL time)."""
     from multipih.viewer.app import EpisodeViewer
 
     v = EpisodeViewer(monitor_episodes, port=0)
@@ -456,7 +458,7 @@ def _watch(page: Any, b: Browser) -> None:
     page.on("pageerror", lambda e: b.console_errors.append(f"page error: {e}"))
 
 
-@pytest.fixture(scope="module")
+@pytest.fixture
 def monitor_page(monitor_viewer: Any, browser: Browser) -> Iterator[Any]:
     """A second tab (the same browser, its requests watched) on the episode with a monitor."""
     page = browser.page.context.new_page()
@@ -540,12 +542,17 @@ def test_the_monitor_track_shows_its_states_legend_and_readout(
 
 
 def test_the_export_keeps_the_monitor_track(
-    monitor_viewer: Any, browser: Browser, tmp_path: Path
+    monitor_episodes: Path,  # noqa: F811
+    browser: Browser,
+    tmp_path: Path,
 ) -> None:
     from multipih.experiment.episode import Episode
     from multipih.viewer.export import export_html
+    from multipih.viewer.monitor_track import MonitorTrack
 
-    ep = Episode.load(monitor_viewer.entries[0].path)
+    ep = Episode.load(monitor_episodes / "c_monitor.npz")
+    track = MonitorTrack.of(ep)
+    assert track is not None
     out = export_html(ep, tmp_path / "monitor.html", fps=5)
     page = browser.page.context.new_page()
     page.set_default_timeout(120_000)
@@ -565,7 +572,6 @@ def test_the_export_keeps_the_monitor_track(
         _wait_story(page, "s.mode == 'export' && s.monitor > 0 && s.k >= 0", 120_000)
         panel = page.locator("#multipih-story-panel")
         assert panel.locator("canvas").count() == 7
-        track = monitor_viewer.story.monitor
         cv = panel.locator(".ms-monitor canvas")
         cv.scroll_into_view_if_needed()
         w = float(cv.evaluate("c => c.clientWidth"))

@@ -252,7 +252,10 @@ class MonitorTrack:
         sw = f'<span style="color:{self.color_at(k)}">■</span>'
         if int(self.state[k]) < 0:
             return f"{sw} monitor: <i>{NO_READING} yet</i>"
-        line = f"{sw} monitor: <b>{e(self.name_at(k))}</b> ({self.chosen_proba[k]:.2f})"
+        p = self.chosen_proba[k]
+        line = f"{sw} monitor: <b>{e(self.name_at(k))}</b>"
+        if np.isfinite(p):
+            line += f" ({p:.2f})"
         if stage_name and self.outside_stage(k, stage_name):
             allowed = self.stage_states(stage_name) or frozenset()
             order = [n for n in self.names if n in allowed]
