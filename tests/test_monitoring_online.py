@@ -108,8 +108,8 @@ def test_in_loop_score_counts_agreement_stage_conflicts_and_cost(
 
     truth = iter([ContactState.FREE, ContactState.CONSTRAINED, ContactState.SEATED])
     monkeypatch.setattr(em, "label_state", lambda gt, ps: next(truth))
-    F, Ti = ContactState.FREE, ContactState.TILTED
-    said = iter([F, Ti, F, Ti, F, F])  # steps 1-6; every 2nd is scored: TILTED, TILTED, FREE
+    F, Ti, C = ContactState.FREE, ContactState.TILTED, ContactState.CONSTRAINED
+    said = iter([F, Ti, F, Ti, F, C])  # steps 1-6; every 2nd is scored: TILTED, TILTED, CONSTR.
     mon = SimpleNamespace(update=lambda obs: MonitorReading(0.0, next(said), np.zeros(6)))
     sim = SimpleNamespace(ground_truth=lambda with_contacts: None, peg_set=None)
     score = em.InLoopScore(sim, mon, every=2)
@@ -118,13 +118,13 @@ def test_in_loop_score_counts_agreement_stage_conflicts_and_cost(
         score(None, SimpleNamespace(stage=SimpleNamespace(value=st)))
     row = score.row()
     # scored: stage1 TILTED vs FREE (wrong, and not a stage-1 state), stage2 TILTED vs
-    # CONSTRAINED (wrong, allowed), stage3 FREE vs SEATED (wrong, not a stage-3 state)
+    # CONSTRAINED (wrong, allowed), stage3 CONSTRAINED vs SEATED (wrong, not a stage-3 state)
     assert row["monitor_scored_steps"] == 3 and row["monitor_agreement"] == 0.0
     assert row["monitor_stage_conflict"] == pytest.approx(2 / 3)
-    assert row["monitor_conflicts"] == "stage1:tilted=1;stage3:free=1"
+    assert row["monitor_conflicts"] == "stage1:tilted=1;stage3:constrained=1"
     assert row["monitor_us_max"] >= row["monitor_us_median"] > 0.0
     # the track goes into the episode file: one reading per step
-    assert score.states == [int(x) for x in (F, Ti, F, Ti, F, F)]
+    assert score.states == [int(x) for x in (F, Ti, F, Ti, F, C)]
     ep = SimpleNamespace(n_steps=6, with_monitor=lambda s, p, names, **info: (s, p, names, info))
     s, p, names, info = score.attach(ep, source="packaged")
     assert list(s) == score.states and p.shape == (6, 6) and "free" in names

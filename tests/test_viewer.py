@@ -421,13 +421,14 @@ def test_the_readout_and_summary_name_the_monitor(monitor_episodes: Path) -> Non
 
 def test_a_state_outside_the_stage_is_a_stage_conflict() -> None:
     names = ["free", "touch", "constrained", "tilted", "aligned", "seated"]
-    proba = np.eye(6)[[0, 3, 3]]
-    track = mt.MonitorTrack(names, np.array([0, 3, 3]), proba, np.arange(3.0), {"source": "f"})
+    proba = np.eye(6)[[5, 3, 3]]
+    track = mt.MonitorTrack(names, np.array([5, 3, 3]), proba, np.arange(3.0), {"source": "f"})
     assert track.outside_stage(0, "stage2") and not track.outside_stage(1, "stage2")
     assert not track.outside_stage(0, "done")  # any state in the other phases
     line = re.sub(r"<[^>]+>", "", track.readout_html(0, "stage2", "S2 estimation"))
     assert line.endswith(
-        "monitor: free (1.00) · stage conflict (S2 estimation expects constrained, tilted)"
+        "monitor: seated (1.00) · stage conflict (S2 estimation expects free, touch, "
+        "constrained, tilted)"
     )
     with pytest.raises(DataFormatError, match="state indices in"):
         mt.MonitorTrack(names, np.array([0, 6, 3]), proba, np.arange(3.0))

@@ -186,12 +186,18 @@ def episode_trial(spec: dict[str, Any]) -> dict[str, Any]:
 
 #: the contact states each stage of the strategy moves through (what a monitor that disagrees
 #: with the stage is measured against): stage 1 searches the top face and adjusts into the
-#: constrained state; stage 2 holds it and turns the plate towards the hole axis; stage 3
-#: inserts from the residual tilt to the seat. The retract and done phases accept any state.
+#: constrained state; stage 2 estimates in it, lifts the plate off (free), turns and shifts it
+#: in free space and may touch on the way back; stage 3 approaches from above (free), touches,
+#: and inserts from the residual tilt to the seat (never from the constrained state's tilt).
+#: The retract and done phases accept any state. (Until the ninth session stages 2 and 3
+#: lacked free and touch, and their own lift and approach counted as conflicts: 438 + 236 of
+#: one Q1 episode's conflicting steps.) The true states of the 20 labelled Q1 episodes of
+#: results/monitoring, in recorded steps: stage 2 free 8589, touch 389, constrained 2269;
+#: stage 3 free 5665, touch 570, tilted 6279, aligned 11818, seated 565.
 STAGE_STATES = {
     "stage1": frozenset({"free", "touch", "constrained"}),
-    "stage2": frozenset({"constrained", "tilted"}),
-    "stage3": frozenset({"constrained", "tilted", "aligned", "seated"}),
+    "stage2": frozenset({"free", "touch", "constrained", "tilted"}),
+    "stage3": frozenset({"free", "touch", "tilted", "aligned", "seated"}),
 }
 
 

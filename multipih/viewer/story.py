@@ -17,7 +17,14 @@ from multipih.viewer.draw import PEG_STATE_RGB, seated_depth_m
 from multipih.viewer.monitor_track import MonitorTrack
 from multipih.viewer.scene import PEG_STATE_NAMES
 
-BRANCHES = {-1: "none", 0: "impedance", 1: "GMR"}
+BRANCHES = {
+    -1: "none",
+    0: "impedance",
+    1: "GMR",
+    2: "GMR sample",
+    3: "teacher",
+    4: "hold (free space)",
+}
 
 
 def _hex(rgb: tuple[int, int, int]) -> str:
