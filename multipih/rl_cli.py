@@ -2,6 +2,7 @@
 
     multipih rl train --observation force|stereo [--set THT4] [--steps 50000] --out DIR
         [--seed 0] [--envs 1] [--checkpoint-every 2000] [--drive ur5e]
+        [--workspace-exit step|penalty]
 
 Trains Soft Actor-Critic with seed 004's Table 1 hyperparameters on its insertion task
 (multipih.rl); the folder resumes (rerun the same command), a larger --steps extends a finished
@@ -29,6 +30,13 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
         choices=["force", "stereo"],
         help="force: SAC-Force (the averaged F/T); stereo: SAC-SV (two 128x128 tool cameras)",
     )
+    t.add_argument(
+        "--workspace-exit",
+        default="step",
+        choices=["step", "penalty"],
+        help="leaving the workspace earns the step's reward (step: seed 004) or a force stop's "
+        "penalty, -2 and -1 per step left (penalty: ours) (default step)",
+    )
     t.add_argument("--set", default="THT4", help="the part (default THT4)")
     t.add_argument("--steps", type=int, default=50_000, help="environment steps (default 50000)")
     t.add_argument("--out", required=True, help="output folder (resumable)")
@@ -54,6 +62,7 @@ def run(args: argparse.Namespace) -> int:
         ) from None
     settings = SACSettings(
         observation=args.observation,
+        workspace_exit=args.workspace_exit,
         set_name=args.set,
         drive=args.drive,
         steps=args.steps,

@@ -51,6 +51,8 @@ class SACSettings:
 
     Attributes:
         observation: ``"force"`` (SAC-Force) or ``"stereo"`` (SAC-SV).
+        workspace_exit: the environment's reward for leaving the workspace (``"step"``: seed
+            004's; ``"penalty"``: ours, :class:`~multipih.rl.env.InsertionEnvConfig`).
         set_name: the part (seed 004's: a THT part; ours THT4).
         drive: the robot drive.
         steps: environment steps to train (seed 004: 50 000).
@@ -63,6 +65,7 @@ class SACSettings:
     """
 
     observation: str = "force"
+    workspace_exit: str = "step"
     set_name: str = "THT4"
     drive: str = "ur5e"
     steps: int = 50_000
@@ -79,7 +82,12 @@ class SACSettings:
     checkpoint_every: int = 2_000
 
     def __post_init__(self) -> None:
-        InsertionEnvConfig(set_name=self.set_name, observation=self.observation, drive=self.drive)
+        InsertionEnvConfig(
+            set_name=self.set_name,
+            observation=self.observation,
+            drive=self.drive,
+            workspace_exit=self.workspace_exit,
+        )
         check_int_min("steps", self.steps, 1)
         check_seed("seed", self.seed)
         check_int_min("n_envs", self.n_envs, 1)
@@ -116,7 +124,9 @@ class SACSettings:
 
 def env_factory(settings: SACSettings, rank: int) -> Callable[[], gym.Env]:
     """A picklable constructor of environment ``rank`` (for ``SubprocVecEnv``)."""
-    return _EnvFactory(settings.set_name, settings.observation, settings.drive)
+    return _EnvFactory(
+        settings.set_name, settings.observation, settings.drive, settings.workspace_exit
+    )
 
 
 @dataclass(frozen=True)
@@ -124,11 +134,15 @@ class _EnvFactory:
     set_name: str
     observation: str
     drive: str
+    workspace_exit: str = "step"
 
     def __call__(self) -> gym.Env:
         os.environ.setdefault("MUJOCO_GL", "egl")
         cfg = InsertionEnvConfig(
-            set_name=self.set_name, observation=self.observation, drive=self.drive
+            set_name=self.set_name,
+            observation=self.observation,
+            drive=self.drive,
+            workspace_exit=self.workspace_exit,
         )
         return InsertionEnv(cfg)
 
