@@ -41,7 +41,13 @@ def test_demo_runs_a_full_three_stage_episode(
         math.radians(result["theta_true_deg"])
     )
     s3 = ep["stage"] == ep.meta["stage_names"].index("stage3")
-    assert np.isfinite(ep["s_p"][s3][1:]).all() and set(np.unique(ep["branch"][s3][1:])) <= {0, 1}
+    # stage 3 holds in free space until the first contact (branch 4, no s_p), then switches
+    # between impedance (0) and GMR (1) with s_p every step
+    branch, s_p = ep["branch"][s3][1:], ep["s_p"][s3][1:]
+    hold = branch == 4
+    assert hold[0] and not hold[-1] and np.all(np.diff(hold.astype(int)) <= 0)  # once, first
+    assert np.isfinite(s_p[~hold]).all() and np.isnan(s_p[hold]).all()
+    assert set(np.unique(branch[~hold])) <= {0, 1}
 
 
 def test_same_seed_same_episode() -> None:

@@ -155,12 +155,13 @@ class InsertionConfig:
             taught the regressor had no such press: its f_x input is off by the press then).
         hold_until_contact: until the first contact (``|f| >= contact_force_n``, or the pegs
             fell in untouched, see ``contact_within_m``) only z moves: x, y and the rotations
-            hold and the impedance and the regressor wait. In free space the F/T reads noise,
-            which an impedance without stiffness integrates into a drift (measured, Table III
-            Q1 trial 32 at fe02273: 1.0 mm sideways over the 7 mm approach from a start that
-            clears a 10° tilt — the pegs then landed beside their 0.5 mm chamfers); the
-            scripted teacher also holds its turn until the touch. ``False``: the impedance
-            acts from the start (before the ninth session).
+            hold and the impedance and the regressor wait (a demonstrator's own turn,
+            ``step_with_omega``, still turns: a person in ``multipih teach`` turns at will).
+            In free space the F/T reads noise, which an impedance without stiffness integrates
+            into a drift (measured, Table III Q1 trial 32 at fe02273: 1.0 mm sideways over the
+            7 mm approach from a start that clears a 10° tilt — the pegs then landed beside
+            their 0.5 mm chamfers); the scripted teacher also holds its turn until the touch.
+            ``False``: the impedance acts from the start (before the ninth session).
         pivot_pbar_m: the rotation pivot in {p̄} [m].
         dt_s: control period [s].
         log_capacity: steps the log holds (longer episodes keep the first ones).
@@ -434,10 +435,10 @@ class InsertionController(Controller):
         v = self._imp.velocity(w) if self._released else self._v_hold
         # β branch
         method = cfg.method
-        if not self._released:
+        if not self._released and omega_teacher is None:
             branch = BRANCH_HOLD
             omega = 0.0
-        elif omega_teacher is not None:
+        elif omega_teacher is not None:  # a demonstrator's turn is theirs, in free space too
             branch = BRANCH_TEACHER
             omega = omega_teacher
         elif method == "A" or (pressing and cfg.press_out_imc):
