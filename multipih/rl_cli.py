@@ -2,7 +2,7 @@
 
     multipih rl train --observation force|stereo [--set THT4] [--steps 50000] --out DIR
         [--seed 0] [--envs 1] [--checkpoint-every 2000] [--drive ur5e]
-        [--workspace-exit step|penalty]
+        [--exit-rule paper|penalty]
 
 Trains Soft Actor-Critic with seed 004's Table 1 hyperparameters on its insertion task
 (multipih.rl); the folder resumes (rerun the same command), a larger --steps extends a finished
@@ -31,11 +31,12 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
         help="force: SAC-Force (the averaged F/T); stereo: SAC-SV (two 128x128 tool cameras)",
     )
     t.add_argument(
-        "--workspace-exit",
-        default="step",
-        choices=["step", "penalty"],
-        help="leaving the workspace earns the step's reward (step: seed 004) or a force stop's "
-        "penalty, -2 and -1 per step left (penalty: ours) (default step)",
+        "--exit-rule",
+        default="paper",
+        choices=["paper", "penalty"],
+        help="what leaving the workspace and the rotation limit cost: seed 004's step reward "
+        "and -2 (paper), or a force stop's -2 and -1 per step left (penalty: ours) "
+        "(default paper)",
     )
     t.add_argument("--set", default="THT4", help="the part (default THT4)")
     t.add_argument("--steps", type=int, default=50_000, help="environment steps (default 50000)")
@@ -62,7 +63,7 @@ def run(args: argparse.Namespace) -> int:
         ) from None
     settings = SACSettings(
         observation=args.observation,
-        workspace_exit=args.workspace_exit,
+        exit_rule=args.exit_rule,
         set_name=args.set,
         drive=args.drive,
         steps=args.steps,

@@ -96,8 +96,8 @@ def test_leaving_the_workspace_ends_with_the_step_reward(env: InsertionEnv) -> N
     assert env._radius_m(env._obs) > env.config.workspace_radius_m
 
 
-def test_leaving_the_workspace_can_cost_a_force_stop_s_penalty() -> None:
-    env = InsertionEnv(InsertionEnvConfig(workspace_exit="penalty"))
+def test_early_ends_can_cost_a_force_stop_s_penalty() -> None:
+    env = InsertionEnv(InsertionEnvConfig(exit_rule="penalty"))
     env.reset(seed=0, options={"hole_pose": InitialDeviation()})
     for _ in range(30):
         _, r, term, trunc, info = env.step(np.array([1.0, 0.0, 0.0, 0.0]))
@@ -105,9 +105,20 @@ def test_leaving_the_workspace_can_cost_a_force_stop_s_penalty() -> None:
             break
     assert term and info["outcome"] == "workspace"
     assert r == pytest.approx(-2.0 - (50 - info["steps"]))
-    with pytest.raises(ConfigError, match="workspace_exit"):
-        InsertionEnvConfig(workspace_exit="free")
-    assert SACSettings(workspace_exit="penalty").hash != SACSettings().hash
+    rot = InsertionEnv(
+        InsertionEnvConfig(
+            exit_rule="penalty", rotation_limit_rad=math.radians(2.0), start_noise_rad=0.0
+        )
+    )
+    rot.reset(seed=0, options={"hole_pose": InitialDeviation()})
+    for _ in range(30):
+        _, r, term, _, info = rot.step(np.array([0.0, 0.0, 0.0, 1.0]))
+        if term:
+            break
+    assert info["outcome"] == "rotation_limit" and r == pytest.approx(-2.0 - (50 - info["steps"]))
+    with pytest.raises(ConfigError, match="exit_rule"):
+        InsertionEnvConfig(exit_rule="free")
+    assert SACSettings(exit_rule="penalty").hash != SACSettings().hash
 
 
 def test_the_rotation_limit_ends_with_minus_2() -> None:

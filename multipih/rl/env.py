@@ -60,8 +60,8 @@ from multipih.model import SceneConfig
 from multipih.sim import InitialDeviation, PoseIncrement, SensorConfig, Sim, SimConfig
 
 OBSERVATIONS = ("force", "stereo")
-#: what leaving the workspace costs (``InsertionEnvConfig.workspace_exit``)
-WORKSPACE_EXITS = ("step", "penalty")
+#: what ending an episode early costs (``InsertionEnvConfig.exit_rule``)
+EXIT_RULES = ("paper", "penalty")
 #: the scale of the force observation: the admittance's wrench limits [N, N·m]
 FORCE_SCALE = np.array([5.0, 5.0, 5.0, 1.0, 1.0, 1.0])
 
@@ -78,11 +78,12 @@ class InsertionEnvConfig:
         max_steps: the steps of an episode at most (seed 004: 50).
         max_move_m, max_turn_rad: the action's range per step (seed 004: 1 mm, 0.5°).
         workspace_radius_m: the cylinder about the nominal hole axis (seed 004: 7 mm).
-        workspace_exit: the reward when the TCP leaves it: ``"step"`` (seed 004: the step's
-            reward) or ``"penalty"`` (as a force stop: ``fault_penalty`` and −1 for every step
-            left). With seed 004's rule leaving is the cheapest way out of a run of negative
-            rewards, and a SAC-Force run that never found an insertion learned to leave
-            (docs/rl.md); ``"penalty"`` is our deviation, named so.
+        exit_rule: what leaving the workspace and the rotation limit cost: ``"paper"`` (seed
+            004: the step's reward, and −2) or ``"penalty"`` (either as a force stop:
+            ``fault_penalty`` and −1 for every step left). With seed 004's rules ending early
+            is the cheapest way out of a run of negative rewards, and SAC-Force runs that never
+            found an insertion learned to leave the workspace, then to turn into the rotation
+            limit (docs/rl.md); ``"penalty"`` is our deviation, named so.
         rotation_limit_rad: about any axis of the nominal hole frame (seed 004: 15°).
         rotation_penalty: the reward when the rotation limit ends the episode (seed 004: −2).
         fault_penalty: the reward when the simulator ends it short of success (force limit,
@@ -107,7 +108,7 @@ class InsertionEnvConfig:
     max_move_m: float = 0.001
     max_turn_rad: float = math.radians(0.5)
     workspace_radius_m: float = 0.007
-    workspace_exit: str = "step"
+    exit_rule: str = "paper"
     rotation_limit_rad: float = math.radians(15.0)
     rotation_penalty: float = -2.0
     fault_penalty: float = -2.0
@@ -144,10 +145,9 @@ class InsertionEnvConfig:
         check_range("max_move_m", self.max_move_m, 0.0, 0.01, lo_open=True)
         check_range("max_turn_rad", self.max_turn_rad, 0.0, 0.2, lo_open=True)
         check_positive("workspace_radius_m", self.workspace_radius_m)
-        if self.workspace_exit not in WORKSPACE_EXITS:
+        if self.exit_rule not in EXIT_RULES:
             raise ConfigError(
-                f"workspace_exit: expected one of {list(WORKSPACE_EXITS)}, "
-                f"got {self.workspace_exit!r}"
+                f"exit_rule: expected one of {list(EXIT_RULES)}, got {self.exit_rule!r}"
             )
         check_range("rotation_limit_rad", self.rotation_limit_rad, 0.0, math.pi, lo_open=True)
         check_range("rotation_penalty", self.rotation_penalty, -1e6, 0.0)
@@ -301,9 +301,11 @@ class InsertionEnv(gym.Env):  # type: ignore[misc]
             reward = c.success_reward if out.success else self.fault_reward(self._steps)
         elif self._rotation_rad(obs) > c.rotation_limit_rad:
             terminated, outcome, reward = True, "rotation_limit", c.rotation_penalty
+            if c.exit_rule == "penalty":
+                reward = self.fault_reward(self._steps)
         elif self._radius_m(obs) > c.workspace_radius_m:
             terminated, outcome = True, "workspace"
-            if c.workspace_exit == "penalty":
+            if c.exit_rule == "penalty":
                 reward = self.fault_reward(self._steps)
         elif self._steps >= c.max_steps:
             truncated, outcome = True, "time_limit"

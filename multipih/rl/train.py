@@ -51,8 +51,8 @@ class SACSettings:
 
     Attributes:
         observation: ``"force"`` (SAC-Force) or ``"stereo"`` (SAC-SV).
-        workspace_exit: the environment's reward for leaving the workspace (``"step"``: seed
-            004's; ``"penalty"``: ours, :class:`~multipih.rl.env.InsertionEnvConfig`).
+        exit_rule: what the environment's early ends cost (``"paper"``: seed 004's;
+            ``"penalty"``: ours, :class:`~multipih.rl.env.InsertionEnvConfig`).
         set_name: the part (seed 004's: a THT part; ours THT4).
         drive: the robot drive.
         steps: environment steps to train (seed 004: 50 000).
@@ -65,7 +65,7 @@ class SACSettings:
     """
 
     observation: str = "force"
-    workspace_exit: str = "step"
+    exit_rule: str = "paper"
     set_name: str = "THT4"
     drive: str = "ur5e"
     steps: int = 50_000
@@ -86,7 +86,7 @@ class SACSettings:
             set_name=self.set_name,
             observation=self.observation,
             drive=self.drive,
-            workspace_exit=self.workspace_exit,
+            exit_rule=self.exit_rule,
         )
         check_int_min("steps", self.steps, 1)
         check_seed("seed", self.seed)
@@ -124,9 +124,7 @@ class SACSettings:
 
 def env_factory(settings: SACSettings, rank: int) -> Callable[[], gym.Env]:
     """A picklable constructor of environment ``rank`` (for ``SubprocVecEnv``)."""
-    return _EnvFactory(
-        settings.set_name, settings.observation, settings.drive, settings.workspace_exit
-    )
+    return _EnvFactory(settings.set_name, settings.observation, settings.drive, settings.exit_rule)
 
 
 @dataclass(frozen=True)
@@ -134,7 +132,7 @@ class _EnvFactory:
     set_name: str
     observation: str
     drive: str
-    workspace_exit: str = "step"
+    exit_rule: str = "paper"
 
     def __call__(self) -> gym.Env:
         os.environ.setdefault("MUJOCO_GL", "egl")
@@ -142,7 +140,7 @@ class _EnvFactory:
             set_name=self.set_name,
             observation=self.observation,
             drive=self.drive,
-            workspace_exit=self.workspace_exit,
+            exit_rule=self.exit_rule,
         )
         return InsertionEnv(cfg)
 
