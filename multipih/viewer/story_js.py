@@ -98,18 +98,18 @@ SOURCE = r"""
     return box.t0 + Math.min(1, Math.max(0, f)) * (box.t1 - box.t0);
   }
 
-  function drawPlot(cv, plot, P, box) {
+  function canvas2d(cv, box) {
+    // the canvas at the device's pixel ratio, drawn in CSS pixels
     var dpr = window.devicePixelRatio || 1;
     cv.width = Math.round(box.w * dpr);
     cv.height = Math.round(box.h * dpr);
     cv.style.height = box.h + "px";
     var g = cv.getContext("2d");
     g.setTransform(dpr, 0, 0, dpr, 0, 0);
-    g.clearRect(0, 0, box.w, box.h);
-    var y0 = plot.range[0], y1 = plot.range[1];
-    var top = box.t, bot = box.h - box.b;
-    function Y(v) { return bot - ((v - y0) / (y1 - y0)) * (bot - top); }
-    // stage bands
+    return g;
+  }
+
+  function stageBands(g, P, box, top, bot) {
     P.stages.forEach(function (s) {
       g.fillStyle = s.color;
       g.globalAlpha = 0.13;
@@ -117,6 +117,37 @@ SOURCE = r"""
       g.fillRect(xa, top, Math.max(xb - xa, 1), bot - top);
       g.globalAlpha = 1;
     });
+  }
+
+  function polyline(g, P, ys, box, Y) {
+    // one line through the frames, broken where a value is missing
+    g.beginPath();
+    var pen = false;
+    for (var i = 0; i < P.t.length; i++) {
+      var v = ys[i];
+      if (v === null || !isFinite(v)) { pen = false; continue; }
+      var x = X(box, P.t[i]), y = Y(v);
+      if (pen) g.lineTo(x, y); else { g.moveTo(x, y); pen = true; }
+    }
+    g.stroke();
+  }
+
+  function eventLines(g, P, box, top, bot) {
+    P.events.forEach(function (ev) {
+      var x = Math.round(X(box, ev.t)) + 0.5;
+      g.setLineDash([2, 3]);
+      g.beginPath(); g.moveTo(x, top); g.lineTo(x, bot); g.stroke();
+      g.setLineDash([]);
+    });
+  }
+
+  function drawPlot(cv, plot, P, box) {
+    var g = canvas2d(cv, box);
+    g.clearRect(0, 0, box.w, box.h);
+    var y0 = plot.range[0], y1 = plot.range[1];
+    var top = box.t, bot = box.h - box.b;
+    function Y(v) { return bot - ((v - y0) / (y1 - y0)) * (bot - top); }
+    stageBands(g, P, box, top, bot);
     // grid and ticks
     g.strokeStyle = "#e3e3e3";
     g.fillStyle = "#555";
@@ -144,25 +175,15 @@ SOURCE = r"""
     plot.series.forEach(function (se) {
       g.strokeStyle = se.color;
       g.lineWidth = 1.4;
-      g.beginPath();
-      var pen = false;
-      for (var i = 0; i < P.t.length; i++) {
-        var v = se.y[i];
-        if (v === null || !isFinite(v)) { pen = false; continue; }
-        var x = X(box, P.t[i]), y = Y(v);
-        if (pen) g.lineTo(x, y); else { g.moveTo(x, y); pen = true; }
-      }
-      g.stroke();
+      polyline(g, P, se.y, box, Y);
     });
     g.restore();
     // event marks
     g.strokeStyle = "#333";
     g.fillStyle = "#333";
+    eventLines(g, P, box, top, bot);
     P.events.forEach(function (ev) {
       var x = Math.round(X(box, ev.t)) + 0.5;
-      g.setLineDash([2, 3]);
-      g.beginPath(); g.moveTo(x, top); g.lineTo(x, bot); g.stroke();
-      g.setLineDash([]);
       g.beginPath(); g.moveTo(x - 3, top); g.lineTo(x + 3, top); g.lineTo(x, top + 5);
       g.closePath(); g.fill();
     });
@@ -306,12 +327,7 @@ SOURCE = r"""
   // hatched), under it a lane with the posterior of that state (0 to 1) over the stage bands
   function drawMonitor(cv, P, box) {
     var M = P.monitor;
-    var dpr = window.devicePixelRatio || 1;
-    cv.width = Math.round(box.w * dpr);
-    cv.height = Math.round(box.h * dpr);
-    cv.style.height = box.h + "px";
-    var g = cv.getContext("2d");
-    g.setTransform(dpr, 0, 0, dpr, 0, 0);
+    var g = canvas2d(cv, box);
     g.clearRect(0, 0, box.w, box.h);
     var x0 = box.l, x1 = box.w - box.r;
     var top = box.t, mid = top + 16, ptop = mid + 4, bot = box.h - box.b;
@@ -337,13 +353,7 @@ SOURCE = r"""
     g.lineWidth = 1;
     g.strokeRect(x0 + 0.5, top + 0.5, x1 - x0 - 1, mid - top - 1);
     // the posterior lane: stage bands, time grid, 0 and 1
-    P.stages.forEach(function (s) {
-      g.fillStyle = s.color;
-      g.globalAlpha = 0.13;
-      var xa = X(box, s.t0), xb = X(box, s.t1);
-      g.fillRect(xa, ptop, Math.max(xb - xa, 1), bot - ptop);
-      g.globalAlpha = 1;
-    });
+    stageBands(g, P, box, ptop, bot);
     g.strokeStyle = "#e3e3e3";
     niceTicks(box.t0, box.t1, 6).forEach(function (v) {
       var x = Math.round(X(box, v)) + 0.5;
@@ -365,24 +375,11 @@ SOURCE = r"""
     g.beginPath(); g.rect(x0, ptop, x1 - x0, bot - ptop); g.clip();
     g.strokeStyle = "#222";
     g.lineWidth = 1;
-    g.beginPath();
-    var pen = false;
-    for (var i = 0; i < P.t.length; i++) {
-      var p = M.p[i];
-      if (p === null || !isFinite(p)) { pen = false; continue; }
-      var x = X(box, P.t[i]), y = Y(p);
-      if (pen) g.lineTo(x, y); else { g.moveTo(x, y); pen = true; }
-    }
-    g.stroke();
+    polyline(g, P, M.p, box, Y);
     g.restore();
-    // event marks over both lanes
+    // event marks over the posterior lane
     g.strokeStyle = "#333";
-    P.events.forEach(function (ev) {
-      var x = Math.round(X(box, ev.t)) + 0.5;
-      g.setLineDash([2, 3]);
-      g.beginPath(); g.moveTo(x, ptop); g.lineTo(x, bot); g.stroke();
-      g.setLineDash([]);
-    });
+    eventLines(g, P, box, ptop, bot);
     g.fillStyle = "#222";
     g.font = "bold 11px sans-serif";
     g.textAlign = "left";
@@ -391,12 +388,7 @@ SOURCE = r"""
   }
 
   function drawStrip(cv, P, box) {
-    var dpr = window.devicePixelRatio || 1;
-    cv.width = Math.round(box.w * dpr);
-    cv.height = Math.round(box.h * dpr);
-    cv.style.height = box.h + "px";
-    var g = cv.getContext("2d");
-    g.setTransform(dpr, 0, 0, dpr, 0, 0);
+    var g = canvas2d(cv, box);
     var top = box.t, bot = box.h - box.b;
     g.font = "10px sans-serif";
     g.textBaseline = "middle";
