@@ -422,9 +422,8 @@ class InsertionController(Controller):
             )
         sp = math.nan
         omega_reg = 0.0
-        if not self._released:
-            pass  # free space: nothing but the approach moves (hold_until_contact)
-        elif self.regressor is not None:
+        # in free space (hold_until_contact) the regressor and the impedance wait
+        if self._released and self.regressor is not None:
             x = self._x_in
             x[0] = fx
             x[1] = fz

@@ -614,18 +614,9 @@ def record_demos(
         local: dict[tuple[Any, ...], Sim] = {}
         per = [_run_demo_task(t, local) for t in tasks]
     else:
-        import concurrent.futures as cf
-        import multiprocessing as mp
-        import sys
+        from multipih.experiment.runner import process_pool
 
-        from multipih.experiment.runner import one_thread_per_worker
-
-        ctx = mp.get_context("fork" if sys.platform.startswith("linux") else "spawn")
-        with cf.ProcessPoolExecutor(
-            max_workers=min(processes, len(tasks)),
-            mp_context=ctx,
-            initializer=one_thread_per_worker,
-        ) as pool:
+        with process_pool(min(processes, len(tasks))) as pool:
             per = list(pool.map(_run_demo_task, tasks))
     cat = {k: np.concatenate([r[k] for r in per]) for k in _PER_STEP if k != "demo"}
     demo_idx = np.concatenate([np.full(r["t_s"].shape[0], j) for j, r in enumerate(per)])

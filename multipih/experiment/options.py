@@ -177,22 +177,26 @@ def run_sets(
     return next(iter(headline.values())) if len(headline) == 1 else headline
 
 
-def json_safe(o: Any) -> Any:
+def json_safe(o: Any, found: list[dict[str, Any]] | None = None, at: tuple[Any, ...] = ()) -> Any:
     """``o`` as plain JSON values: NaN and infinities as null (valid JSON, RFC 8259), numpy
-    scalars and arrays as Python numbers and lists, tuples as lists."""
+    scalars and arrays as Python numbers and lists, tuples as lists. With ``found``, each
+    non-finite number replaced is listed there as ``{"at": [key or index, ...], "value":
+    "nan" | "inf" | "-inf"}`` (``at`` is the path down to ``o``)."""
     import math
 
     import numpy as np
 
     if isinstance(o, dict):
-        return {str(k): json_safe(v) for k, v in o.items()}
+        return {str(k): json_safe(v, found, (*at, str(k))) for k, v in o.items()}
     if isinstance(o, (list, tuple)):
-        return [json_safe(v) for v in o]
+        return [json_safe(v, found, (*at, i)) for i, v in enumerate(o)]
     if isinstance(o, np.ndarray):
-        return [json_safe(v) for v in o.tolist()]
+        return json_safe(o.tolist(), found, at)
     if isinstance(o, np.generic):
         o = o.item()
     if isinstance(o, float) and not math.isfinite(o):
+        if found is not None:
+            found.append({"at": list(at), "value": repr(o)})
         return None
     if isinstance(o, Path):
         return str(o)

@@ -34,6 +34,7 @@ from pathlib import Path
 from typing import Any
 
 from multipih.exceptions import ConfigError, DataFormatError
+from multipih.experiment.options import json_safe
 
 TrialFn = Callable[[dict[str, Any]], dict[str, Any]]
 RESULTS = "results.jsonl"
@@ -181,34 +182,13 @@ def check_settings(
 NONFINITE_KEY = "_nonfinite"
 
 
-def _plain(o: Any, at: tuple[Any, ...], found: list[dict[str, Any]]) -> Any:
-    import math
-
-    import numpy as np
-
-    if isinstance(o, dict):
-        return {str(k): _plain(v, (*at, str(k)), found) for k, v in o.items()}
-    if isinstance(o, (list, tuple)):
-        return [_plain(v, (*at, i), found) for i, v in enumerate(o)]
-    if isinstance(o, np.ndarray):
-        return _plain(o.tolist(), at, found)
-    if isinstance(o, np.generic):
-        o = o.item()
-    if isinstance(o, float) and not math.isfinite(o):
-        found.append({"at": list(at), "value": repr(o)})  # 'nan', 'inf' or '-inf'
-        return None
-    if isinstance(o, Path):
-        return str(o)
-    return o
-
-
 def encode_record(rec: dict[str, Any]) -> str:
     """One line of ``results.jsonl``: valid JSON (RFC 8259, no NaN tokens). A non-finite number
     is ``null`` where it stood, and the line's ``"_nonfinite"`` lists where and which (``{"at":
     ["full_depth_t_s"], "value": "nan"}``), so that :func:`decode_record` gives the record back
     exactly — a ``null`` that was ``None`` stays ``None``."""
     found: list[dict[str, Any]] = []
-    plain = _plain(rec, (), found)
+    plain = json_safe(rec, found)
     if NONFINITE_KEY in plain:
         raise ConfigError(f"trial record: the key {NONFINITE_KEY!r} is reserved")
     if found:
@@ -284,6 +264,12 @@ def one_thread_per_worker() -> None:
     except ImportError:  # pragma: no cover - scikit-learn depends on it
         return
     threadpool_limits(1)
+
+
+def process_pool(n: int) -> cf.ProcessPoolExecutor:
+    """A pool of ``n`` worker processes (forked on Linux), each with one BLAS thread."""
+    ctx = mp.get_context("fork" if sys.platform.startswith("linux") else "spawn")
+    return cf.ProcessPoolExecutor(max_workers=n, mp_context=ctx, initializer=one_thread_per_worker)
 
 
 def _call(fn: TrialFn, spec: dict[str, Any]) -> dict[str, Any]:
@@ -405,10 +391,7 @@ def run_trials(
             for s in todo:
                 write(_call(fn, s))
         else:
-            ctx = mp.get_context("fork" if sys.platform.startswith("linux") else "spawn")
-            with cf.ProcessPoolExecutor(
-                max_workers=n_proc, mp_context=ctx, initializer=one_thread_per_worker
-            ) as pool:
+            with process_pool(n_proc) as pool:
                 futs = [pool.submit(_call, fn, s) for s in todo]
                 pending = set(futs)
                 try:
