@@ -47,6 +47,7 @@ from multipih.estimation import (
 )
 from multipih.exceptions import ConfigError, EstimationError
 from multipih.geometry import PegHoleSet
+from multipih.geometry.derived import tip_entry_dip_m
 from multipih.geometry.transforms import inv_T, make_T, rot_y_angle_rad, roty, rotz, so3_exp
 from multipih.model.scene import SceneInfo
 from multipih.sim.motion import CartesianMove, MotionLimits
@@ -264,9 +265,10 @@ def check_fits_part(
     if contact_within_m is not None and contact_within_m > 0.5 * l:
         raise ConfigError(
             f"stage3.contact_within_m: expected the stage-3 contact window (return gap + the "
-            f"layout's tilt allowance + 1 mm) <= half the peg length ({0.5 * l * 1e3:.2f} mm for "
-            f"set {peg_set.name!r}), got {contact_within_m * 1e3:.2f} mm: a wide layout with "
-            "short pegs; lower return_tilt_margin_deg"
+            f"layout's tilt allowance + the tip's dip + 1 mm) <= half the peg length "
+            f"({0.5 * l * 1e3:.2f} mm for set {peg_set.name!r}), got "
+            f"{contact_within_m * 1e3:.2f} mm: a wide layout with short pegs; lower "
+            "return_tilt_margin_deg"
         )
     slide = config.stage3.slide_after_m
     if slide >= l:
@@ -342,10 +344,13 @@ class ThreeStageStrategy(Controller):
         s3 = c.stage3
         if s3.contact_within_m is None:
             # stage 3 starts with the lowest tip return_gap_m above the plate, up to the gap's
-            # tilt allowance (twice: the margin is on either side) lower or higher, + 1 mm: a
-            # first contact deeper than that came in the holes (loose pegs fall in untouched)
+            # tilt allowance (twice: the margin is on either side) lower or higher, plus how far
+            # a tip tilted by the entry tilt and the margin dips into its hole's mouth before it
+            # touches, + 1 mm: a first contact deeper than that came in the holes (loose pegs
+            # fall in untouched)
             margin = math.radians(c.return_tilt_margin_deg)
-            within = c.return_gap_m + 2.0 * self._inner_extent_m * math.sin(margin) + 1e-3
+            dip = tip_entry_dip_m(self.peg_set, math.radians(c.entry_tilt_deg) + margin)
+            within = c.return_gap_m + 2.0 * self._inner_extent_m * math.sin(margin) + dip + 1e-3
             s3 = replace(s3, contact_within_m=within)
         check_fits_part(c, self.peg_set, s3.contact_within_m)
         self._stage3 = InsertionController(s3, self._regressor, self._S)

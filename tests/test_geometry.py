@@ -158,3 +158,63 @@ def test_through_holes_let_the_pegs_be_longer_than_the_holes_are_deep(tmp_path) 
     assert "through_holes" not in small_set().to_toml()  # blind: the default, not written
     with pytest.raises(SpecError, match=r"through_holes: expected true or false, got 1"):
         small_set(through_holes=1)
+
+
+def _first_contact_depths_m(spec, tilt_rad: float, n: int = 3001):
+    """Brute force in the tilt plane: for the lowest tip point at each position x0 across the
+    hole, how far the tilted peg drops below the top face before it touches (its outline
+    against the hole's, sampled densely), and where its high tip edge is then (x, z)."""
+    a = abs(tilt_rad)
+    r, R, c = spec.peg_radius_m, spec.hole_radius_m, spec.chamfer_mm / 1000.0
+    w = 2.0 * r * math.cos(a)
+    x0 = np.linspace(-(R + c) - 1e-3, R + c + w + 1e-3, n)
+    # the hole's upper outline: top face, chamfer, bore wall (deep)
+    xs = np.linspace(-(R + c) - 3e-3, R + c + 3e-3, 6001)
+    ax = np.abs(xs)
+    us = np.where(ax >= R + c, 0.0, np.where(ax >= R, -(R + c - ax), -1.0))
+    # wall edges sampled too (vertical faces: the highest point of each)
+    xs = np.concatenate([xs, [-R, R]])
+    us = np.concatenate([us, [-c, -c]])
+    drops = np.empty(n)
+    for k, x in enumerate(x0):
+        dx = xs - x
+        on_face = (dx >= -w) & (dx <= 0.0)
+        peg = np.where(on_face, -dx * math.tan(a), np.where(dx > 0.0, dx / math.tan(a), np.inf))
+        drops[k] = (peg - us).min()
+    return x0, drops, w, 2.0 * r * math.sin(a)
+
+
+@pytest.mark.parametrize("name", ["Q1", "Q2", "Q3"])
+@pytest.mark.parametrize("chamfer_mm", [0.0, 0.5])
+def test_the_tip_dip_bounds_every_first_contact_of_a_peg_too_tilted_for_its_bore(name, chamfer_mm):
+    from dataclasses import replace
+
+    from multipih.geometry.derived import tip_entry_dip_m
+
+    spec = replace(load_set(name), chamfer_mm=chamfer_mm)
+    r, R = spec.peg_radius_m, spec.hole_radius_m
+    n_wide = 0
+    for deg in (1.0, 3.0, 5.5, 6.5, 8.0, 10.0):
+        a = math.radians(deg)
+        dip = tip_entry_dip_m(spec, a)
+        assert dip == pytest.approx(tip_entry_dip_m(spec, -a))
+        _, drops, _, _ = _first_contact_depths_m(spec, a)
+        if r >= R * math.cos(a):
+            # wider across the tilt plane than the bore: wherever it comes down, it touches
+            # within the dip — and the bound is nearly reached (not a loose margin)
+            n_wide += 1
+            assert drops.max() <= dip + 1e-9, (name, chamfer_mm, deg)
+            assert drops.max() >= 0.85 * dip, (name, chamfer_mm, deg)
+        else:
+            # it fits: placed over its bore it passes the dip untouched (into the hole)
+            assert drops.max() > dip, (name, chamfer_mm, deg)
+    assert n_wide >= (0 if name == "Q2" else 2)  # Q2's 0.11 mm fits its bore up to 10.9°
+
+
+def test_tip_dip_refuses_a_tilt_that_is_not_one():
+    from multipih.geometry.derived import tip_entry_dip_m
+
+    with pytest.raises(SpecError, match="tilt_rad"):
+        tip_entry_dip_m(load_set("Q1"), float("nan"))
+    with pytest.raises(SpecError, match="tilt_rad"):
+        tip_entry_dip_m(load_set("Q1"), 2.0)

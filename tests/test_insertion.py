@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -297,7 +298,8 @@ def _descend(
 
 
 def test_guarded_until_the_press_is_held():
-    cfg = InsertionConfig(method="A", approach_vz=0.001, max_vz=0.005)
+    # (the first approach's guard alone: without the guard of a contact lost at the entry)
+    cfg = InsertionConfig(method="A", approach_vz=0.001, max_vz=0.005, guard_lost_contact=False)
     # a light touch (1.5 N, above the contact threshold, below the 5 N press) stays guarded
     vz = [v for _, v in _descend(cfg, lambda i, z: 1.5, 200)]
     assert min(vz) == pytest.approx(-0.001)
@@ -320,11 +322,31 @@ def test_guarded_until_the_press_is_held():
     vz = [v for _, v in _descend(cfg, lambda i, z: 4.0 if i < 60 else 0.0, 200)]
     assert min(vz) == pytest.approx(-0.001)
     # load_hold_s = 0: the first reading at 5 N ends the guard (the former rule)
-    cfg0 = InsertionConfig(method="A", approach_vz=0.001, max_vz=0.005, load_hold_s=0.0)
+    cfg0 = replace(cfg, load_hold_s=0.0)
     vz = [v for _, v in _descend(cfg0, lambda i, z: 6.0 if i < 1 else 0.0, 200)]
     assert min(vz) == pytest.approx(-0.005)
     with pytest.raises(ConfigError, match="load_hold_s"):
         InsertionConfig(load_hold_s=-0.01)
+
+
+def test_a_contact_lost_at_the_entry_after_the_press_is_guarded_again():
+    cfg = InsertionConfig(method="A", approach_vz=0.001, max_vz=0.005, slide_after_m=0.003)
+    assert cfg.guard_lost_contact
+    # pressed for 60 ms (the press is reached), then the tips slip off an edge: 0 N. At the
+    # entry (within slide_after_m of the first contact) the descent is guarded again ...
+    vz = [v for _, v in _descend(cfg, lambda i, z: 6.0 if i < 30 else 0.0, 400)]
+    assert min(vz) == pytest.approx(-0.001)
+    # ... and back in contact the force loop has its own speed limit again
+    speeds = _descend(cfg, lambda i, z: 6.0 if i < 30 or i >= 100 else 0.0, 400)
+    assert max(abs(v) for _, v in speeds[30:100]) == pytest.approx(0.001)
+    assert max(v for _, v in speeds[100:]) > 0.0  # 6 N > 5 N: it backs off, unguarded
+    # deeper than the entry (in the holes: the slide zone) a lost contact is not guarded
+    deep = _descend(
+        cfg, lambda i, z: 6.0 if i < 30 else (4.0 if z > -0.0031 else 0.0), 20_000, z_end=-0.004
+    )
+    assert min(v for zz, v in deep if zz < -0.0032) < -0.005
+    with pytest.raises(ConfigError, match="guard_lost_contact"):
+        InsertionConfig(guard_lost_contact=1)  # type: ignore[arg-type]
 
 
 def test_first_contact_in_the_holes_keeps_the_zones_counted_from_the_start():

@@ -116,3 +116,24 @@ def test_tables_have_the_required_columns(tmp_path):
         assert col in head
     md = (tmp_path / "table3.md").read_text()
     assert "1/1 / 22/40" in md and "20.24" in md
+
+
+def test_a_tip_that_dips_into_its_chamfer_is_not_taken_for_fallen_in():
+    # Table III's trial 0 on Q1 (seed 2026: 9.64° residual tilt, the start clearing 10°): the
+    # low tip dipped ~1.5 mm into its chamfered hole before it touched, past the old contact
+    # window (gap + spread + 1 mm = 10.5 mm); the controller took the pegs for fallen in, drove
+    # on at the slide speed and saturated the sensor 10.54 s in, in every method. With the
+    # tip's dip in the window it inserts (the whole trial: ~28 s simulated).
+    from multipih.experiment.demonstrations import contact_window_m
+    from multipih.experiment.skills import SKILLS
+    from multipih.geometry.derived import tip_entry_dip_m
+
+    args = _args(seed=2026, drive="ur5e", time_limit=30.0)
+    skill = json.loads((SKILLS / "Q1.json").read_text())
+    spec = table3.trial_specs("Q1", ["A"], 1, str(SKILLS / "Q1.npz"), skill["S"], args)[0]
+    assert math.degrees(spec["tilt_rad"]) == pytest.approx(9.64, abs=0.01)
+    ps = table3.peg_set_for("Q1", 0.5)
+    dip = tip_entry_dip_m(ps, spec["clear_tilt_rad"])
+    assert contact_window_m(ps, spec["clear_tilt_rad"]) == pytest.approx(0.0105 + dip, abs=1e-4)
+    row = table3.trial(spec)
+    assert row["outcome"] == "success", row

@@ -162,6 +162,14 @@ class InsertionConfig:
             7 mm approach from a start that clears a 10° tilt — the pegs then landed beside
             their 0.5 mm chamfers); the scripted teacher also holds its turn until the touch.
             ``False``: the impedance acts from the start (before the ninth session).
+        guard_lost_contact: at the entry (the command at most ``slide_after_m`` below the first
+            contact), once the press was reached, a reading under ``contact_force_n`` guards the
+            descent at ``approach_vz`` again until the next contact: a tilted plate whose tips
+            slip off a rim edge or out of a chamfer loses the contact, and the force loop then
+            chased 5 N at ``max_vz`` into the next edge (measured, Table III at eff151e: Q1
+            trial 30 at 9.1°, Q1 trial 15 at −8.2°, Q3 trial 17 at −7.5° — the reading fell to
+            0 N, 40 ms later 57–62 N and a force-limit stop). ``False``: only the first
+            approach is guarded (before the tenth session).
         pivot_pbar_m: the rotation pivot in {p̄} [m].
         dt_s: control period [s].
         log_capacity: steps the log holds (longer episodes keep the first ones).
@@ -189,6 +197,7 @@ class InsertionConfig:
     press_out_until_m: float = 0.002
     press_out_imc: bool = True
     hold_until_contact: bool = True
+    guard_lost_contact: bool = True
     pivot_pbar_m: tuple[float, float, float] = (0.0, 0.0, 0.0)
     dt_s: float = 0.002
     log_capacity: int = 60_000
@@ -225,6 +234,10 @@ class InsertionConfig:
         if not isinstance(self.hold_until_contact, bool):
             raise ConfigError(
                 f"hold_until_contact: expected a bool, got {self.hold_until_contact!r}"
+            )
+        if not isinstance(self.guard_lost_contact, bool):
+            raise ConfigError(
+                f"guard_lost_contact: expected a bool, got {self.guard_lost_contact!r}"
             )
         check_positive("dt_s", self.dt_s)
         if not isinstance(self.impedance, AdmittanceConfig):
@@ -500,6 +513,13 @@ class InsertionController(Controller):
             # then slides down a chamfer must not be driven into the bore's edge at max_vz
             # (measured, Q3 at −9.2°: 1.0 N at the touch, 54 N 40 ms later at 5 mm/s)
             vmin = -cfg.approach_vz
+        elif (
+            cfg.guard_lost_contact
+            and self._touched
+            and below <= cfg.slide_after_m
+            and fz < cfg.contact_force_n
+        ):
+            vmin = -cfg.approach_vz  # the contact was lost at the entry: guarded to the next
         else:
             vmin = -vmax
         vz = vmax if vz > vmax else (vmin if vz < vmin else vz)

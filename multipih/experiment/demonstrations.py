@@ -83,7 +83,7 @@ from multipih._validate import check_positive
 from multipih.control.insertion import InsertionConfig, InsertionController
 from multipih.exceptions import ConfigError, DataFormatError
 from multipih.geometry import PegHoleSet
-from multipih.geometry.derived import equivalent_plane
+from multipih.geometry.derived import equivalent_plane, tip_entry_dip_m
 from multipih.model import SceneConfig
 from multipih.sim import InitialDeviation, SensorConfig, Sim, SimConfig
 
@@ -176,9 +176,17 @@ def _tilt_grid(clear_tilt_rad: float) -> np.ndarray:
 def contact_window_m(peg_set: PegHoleSet, clear_tilt_rad: float, gap_m: float = 5e-4) -> float:
     """How far below a start made with ``stage3_start(..., clear_tilt_rad=a)`` the first contact
     can come for a residual tilt within ±a: the gap, plus the spread of the lowest tip over
-    those tilts, plus 1 mm (as the strategy's own window)."""
+    those tilts, plus how far a tilted tip dips into its hole's mouth before it touches
+    (:func:`~multipih.geometry.derived.tip_entry_dip_m` at ±a), plus 1 mm (as the strategy's
+    own window). Deeper than this without a contact, the pegs are in their holes.
+
+    (Without the dip — the window before — a tip at 9.6° on Q1 dipped 1–2 mm into a
+    chamfered hole before it touched, past the window: the controller took the pegs for
+    fallen in and drove on at the slide speed into the rim; 4 trials of each method saturated
+    the sensor or stopped on the force limit 10.5 s in.)"""
     low = [_lowest_tip_m(peg_set, float(v)) for v in _tilt_grid(clear_tilt_rad)]
-    return gap_m + (max(low) - min(low)) + 1e-3
+    dip = tip_entry_dip_m(peg_set, min(abs(float(clear_tilt_rad)), 1.5))
+    return gap_m + (max(low) - min(low)) + dip + 1e-3
 
 
 def stage3_start(

@@ -173,3 +173,20 @@ def peg_plate_height_m(spec: PegHoleSet, tilt_rad: float) -> float:
     d = peg_plate_overhang_m(spec)
     depth = 2.0 * (R - r * math.cos(th)) * math.cos(th) / math.sin(th)
     return l * math.cos(th) - (d - r) * math.sin(th) - depth
+
+
+def tip_entry_dip_m(spec: PegHoleSet, tilt_rad: float) -> float:
+    """How far below the hole plate's top face a peg tilted by θ can reach, at its lowest tip
+    point, while its tip is still at the hole's mouth [m]: the chamfer's depth plus d·|sin θ|.
+
+    A tilted tip is lower at one rim point than at the opposite one by d·|sin θ|. While that
+    high edge is at or above the chamfer's foot, a first contact is an entry contact (the tip
+    on the top face, the chamfer or the bore's top edge), so the lowest point is at most this
+    deep; a first contact deeper than this has the whole tip face in the bore: the peg is in
+    its hole. (In the tilt plane the exact deepest entry contact, without a chamfer, is
+    min(D/2 · sin 2θ, d sin θ) while the high edge stays above the face: never more.)
+    """
+    a = float(tilt_rad)
+    if not (math.isfinite(a) and abs(a) < math.pi / 2):
+        raise SpecError(f"tilt_rad: expected a finite value in (-pi/2, pi/2), got {tilt_rad!r}")
+    return spec.chamfer_mm / 1000.0 + 2.0 * spec.peg_radius_m * abs(math.sin(a))
