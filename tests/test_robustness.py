@@ -208,6 +208,9 @@ def test_a_tiny_run_writes_the_tables_the_csv_and_the_plot(tiny: Path) -> None:
     assert math.isfinite(float(none_sd["success_rate"]))
     md = (tiny / "robustness.md").read_text()
     assert "| straight down |" in md and "seed 004: spiral search, 1a / 1b / 2 / 3" in md
+    # both of seed 004's RL rows, beside which ours go (SAC-Force's was missing)
+    assert "| *seed 004: SAC-SV, 1a / 1b / 2 / 3* | 100 / 100 / 100 / 100 %" in md
+    assert "| *seed 004: SAC-Force, 1a / 1b / 2 / 3* | 60 / 0 / 0 / 0 %" in md
     assert "77 / 98 / 90 / 16 %" in md  # the spiral's no-noise rates, Tables 2, 4, 5, 6
     assert "Table 6: component type 3" in (tiny / "seed004_tables.md").read_text()
 

@@ -584,7 +584,7 @@ def write_outputs(
     ]
     na = summary.get("not_applicable", {})
     pngs = []
-    paper_rows = [m for m in ("straight_down", "random", "spiral", "SAC-SV")]
+    paper_rows = ["straight_down", "random", "spiral", "SAC-SV", "SAC-Force"]
     for s in sets:
         peg_set = load_set(s)
         name = peg_set.name
