@@ -48,8 +48,9 @@ from multipih.estimation import (
 from multipih.exceptions import ConfigError, EstimationError
 from multipih.geometry import PegHoleSet
 from multipih.geometry.derived import tip_entry_dip_m
-from multipih.geometry.transforms import inv_T, make_T, rot_y_angle_rad, roty, rotz, so3_exp
+from multipih.geometry.transforms import inv_T, make_T, rot_y_angle_rad, roty, rotz
 from multipih.model.scene import SceneInfo
+from multipih.sim._floats import increment_T
 from multipih.sim.motion import CartesianMove, MotionLimits
 from multipih.sim.types import Command, Observation, PoseIncrement, PoseTarget
 
@@ -476,8 +477,8 @@ class ThreeStageStrategy(Controller):
         if isinstance(cmd, PoseTarget):
             self._T_cmd = np.array(cmd.T_world_pbar)
         else:
-            inc = cmd.delta_pbar
-            self._T_cmd = self._T_cmd @ make_T(so3_exp(inc[3:]), inc[:3])
+            # the simulator's own 4x4 of an increment (so3_exp's numbers, without its arrays)
+            self._T_cmd = self._T_cmd @ increment_T(cmd.delta_pbar)
         return cmd
 
     def _step(self, obs: Observation) -> Command:

@@ -491,8 +491,14 @@ class ContactAdjustmentController(Controller):
     # -- control ------------------------------------------------------------------------------
 
     def _about_pivot(self, w: np.ndarray) -> np.ndarray:
+        """m_c = m − c × f (scalar arithmetic: np.cross's own products and differences, bit
+        for bit, without its per-call overhead — a fifth of stage 1's step)."""
+        c0, c1, c2 = self._pivot_pbar.tolist()
+        f0, f1, f2, m0, m1, m2 = w.tolist()
         out = w.copy()
-        out[3:] = w[3:] - np.cross(self._pivot_pbar, w[:3])
+        out[3] = m0 - (c1 * f2 - c2 * f1)
+        out[4] = m1 - (c2 * f0 - c0 * f2)
+        out[5] = m2 - (c0 * f1 - c1 * f0)
         return out
 
     def _increment(self, v: np.ndarray) -> PoseIncrement:
