@@ -32,6 +32,14 @@ def small_set(**changes: object) -> PegHoleSet:
     return base.replace(**changes) if changes else base
 
 
+@pytest.fixture(scope="session", autouse=True)
+def _fit_cache_in_a_temporary_folder(tmp_path_factory: pytest.TempPathFactory) -> None:
+    """The tests' GMM fits are cached in a folder of their own, not the user's cache."""
+    import os
+
+    os.environ["MULTIPIH_CACHE_DIR"] = str(tmp_path_factory.mktemp("multipih-cache"))
+
+
 @pytest.fixture(scope="session")
 def tiny_set() -> PegHoleSet:
     return small_set()

@@ -74,6 +74,7 @@ from multipih.learning import (
     fit_gmm,
     select_compliant_set,
 )
+from multipih.learning.cache import FitCache, default_cache_dir
 from multipih.model import SceneConfig
 from multipih.sim import SensorConfig, Sim, SimConfig
 
@@ -178,13 +179,30 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         default=0.5,
         help="hole-entry chamfer replacing the spec's 0 [mm]; the demos must match (default 0.5)",
     )
+    parser.add_argument(
+        "--fit-cache",
+        type=Path,
+        default=None,
+        help="folder of cached GMM fits (the same demonstrations and seed fit once; default "
+        "$MULTIPIH_CACHE_DIR or ~/.cache/multipih)",
+    )
+    parser.add_argument(
+        "--no-fit-cache",
+        action="store_true",
+        help="fit the GMMs afresh and do not store them",
+    )
 
 
 # -- learning -----------------------------------------------------------------------------
 
 
-def fit_demos(demos: DemoSet, seed: int) -> tuple[Any, Any, np.ndarray, np.ndarray]:
+def fit_demos(
+    demos: DemoSet, seed: int, cache: FitCache | None = None
+) -> tuple[Any, Any, np.ndarray, np.ndarray]:
     """The GMM (K by BIC) and the compliant set S of a set of demonstrations.
+
+    ``cache``: take the fit from it when it holds the same samples and settings (the same
+    numbers: the fit is deterministic for its seed), and keep it there otherwise.
 
     Returns:
         (the :class:`~multipih.learning.GMMFit`, the grouping, the mask of the recorded steps
@@ -192,7 +210,10 @@ def fit_demos(demos: DemoSet, seed: int) -> tuple[Any, Any, np.ndarray, np.ndarr
     """
     keep = (demos.depth_min_m < MAX_DEPTH_FOR_FIT_M) & fit_mask(demos)
     xi = demos.xi[keep][::FIT_EVERY]
-    fit = fit_gmm(xi, k_range=K_RANGE, rng=seed, n_init=2)
+    if cache is None:
+        fit = fit_gmm(xi, k_range=K_RANGE, rng=seed, n_init=2)
+    else:
+        fit, _ = cache.fit(xi, rng=seed, k_range=K_RANGE, n_init=2)
     groups = select_compliant_set(fit, GROUPING)
     return fit, groups, keep, xi
 
@@ -206,6 +227,7 @@ def fit_set(
     teacher: TeacherConfig | None = None,
     n_segments: int = 16,
     drive: str = "ur5e",
+    cache: FitCache | None = None,
 ) -> dict[str, Any]:
     """Fit the GMM (K by BIC), group, write gmm_<set>.npz/.md and plots; return a summary.
 
@@ -234,7 +256,9 @@ def fit_set(
             f"{demos.pivot_pbar_m}, {demos.n_segments} ring segments; this run uses "
             f"{ps.chamfer_mm} mm, {pivot}, {n_segments}"
         )
-    fit, groups, keep, xi = fit_demos(demos, seed)
+    t0 = time.perf_counter()
+    fit, groups, keep, xi = fit_demos(demos, seed, cache)
+    t_fit = time.perf_counter() - t0
     model_path = out / f"gmm_{set_name}.npz"
     fit.model.save(model_path)
     _write_table2(out / f"gmm_{set_name}.md", set_name, fit, groups, xi.shape[0], demos)
@@ -250,6 +274,7 @@ def fit_set(
         "demos_success": int(demos.success.sum()),
         "labels": groups.labels.tolist(),
         "unanimous": groups.unanimous,
+        "fit_wall_s": t_fit,
     }
 
 
@@ -642,6 +667,13 @@ def run(args: argparse.Namespace) -> int:
     ]
     out: Path = args.out
     out.mkdir(parents=True, exist_ok=True)
+    cache = (
+        None
+        if getattr(args, "no_fit_cache", False)
+        else FitCache(
+            Path(args.fit_cache) if getattr(args, "fit_cache", None) else default_cache_dir()
+        )
+    )
     t0 = time.perf_counter()
     learned: dict[str, Any] = {}
     specs: list[dict[str, Any]] = []
@@ -654,7 +686,9 @@ def run(args: argparse.Namespace) -> int:
             args.chamfer_mm,
             n_segments=args.segments,
             drive=args.drive,
+            cache=cache,
         )
+        print(f"table3: GMM of {set_name}: K = {info['K']}, {info['fit_wall_s']:.1f} s", flush=True)
         learned[set_name] = info
         specs += trial_specs(
             set_name, list(args.methods), args.trials, info["model"], info["S"], args
@@ -668,7 +702,11 @@ def run(args: argparse.Namespace) -> int:
         scheduler=check_scheduler("--scheduler", getattr(args, "scheduler", None)),
         label=f"table3 ({len(args.sets)} sets × {len(args.methods)} methods × "
         f"{args.trials} trials)",
-        settings={"experiment": "table3", **settings_from_args(args)},
+        # where the fits are cached does not change them
+        settings={
+            "experiment": "table3",
+            **settings_from_args(args, exclude=("fit_cache", "no_fit_cache")),
+        },
         force_new=getattr(args, "force_new", False),
     )
     rows = summarise(results)
