@@ -201,3 +201,33 @@ def test_step_command_is_the_velocity_times_dt() -> None:
     cmd = ctl.step(obs)
     assert isinstance(cmd, PoseIncrement)
     np.testing.assert_allclose(cmd.delta_pbar, ctl.v * 0.002)
+
+
+def test_the_float_update_is_the_numpy_update_bit_for_bit():
+    # velocity() runs per axis in floats; the reference is the array update it replaced
+    rng = np.random.default_rng(7)
+    cfg = AdmittanceConfig(
+        mass=(3.0, 3.0, 3.0, 0.04, 0.04, 0.04),
+        stiffness=(0.0, 10.0, 0.0, 20.0, 20.0, 20.0),
+        damping=(250.0, 1000.0, 500.0, 5.0, 5.0, 5.0),
+        max_vel=(0.005, 0.002, 0.005, 0.02, 0.05, 0.02),
+        max_wrench_error=(20.0, 20.0, 20.0, 1.0, 1.0, 1.0),
+        wrench_des=(0.0, 0.0, 5.0, 0.0, 0.0, 0.0),
+    )
+    ctrl = AdmittanceController(cfg)
+    M, D, K = (np.asarray(a, float) for a in (cfg.mass, cfg.damping, cfg.stiffness))
+    vmax, emax = np.asarray(cfg.max_vel, float), np.asarray(cfg.max_wrench_error, float)
+    v, x = np.zeros(6), np.zeros(6)
+    for i in range(3000):
+        w = rng.normal(0.0, (8.0, 8.0, 8.0, 0.6, 0.6, 0.6)) * (30.0 if i % 97 == 0 else 1.0)
+        if i % 11 == 0:
+            w[rng.integers(0, 6)] = -0.0
+        if i == 1500:
+            ctrl.set_rest(rng.normal(0.0, 1e-3, 6))
+        e = np.clip(w - ctrl.wrench_des, -emax, emax)
+        a = (e - D * v - K * (x - ctrl.x_rest)) / M
+        v = np.clip(v + cfg.dt_s * a, -vmax, vmax)
+        x = x + cfg.dt_s * v
+        got = ctrl.velocity(w)
+        assert got.tobytes() == v.tobytes(), i
+        assert ctrl.x.tobytes() == x.tobytes(), i

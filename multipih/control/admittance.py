@@ -26,6 +26,7 @@ v ≈ e / D; the loop gain k_env Δt / D must stay below 1).
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -201,6 +202,10 @@ class AdmittanceController(Controller):
         self._K = np.asarray(c.stiffness, dtype=float)
         self._vmax = np.asarray(c.max_vel, dtype=float)
         self._emax = np.asarray(c.max_wrench_error, dtype=float)
+        # the same as floats, for the per-period update
+        self._MDK_emax_vmax = tuple(
+            a.tolist() for a in (self._M, self._D, self._K, self._emax, self._vmax)
+        )
         self.wrench_des = np.array(c.wrench_des, dtype=float)
         self.x = np.zeros(6)
         self.v = np.zeros(6)
@@ -244,13 +249,31 @@ class AdmittanceController(Controller):
             raise SensorError(f"wrench: expected 6 numbers, got {wrench!r}") from None
         if w.shape != (6,):
             raise SensorError(f"wrench: expected shape (6,), got {w.shape}")
-        if not np.all(np.isfinite(w)):
-            raise SensorError(f"wrench: expected finite values, got {w.tolist()}")
+        wl = w.tolist()
+        if not all(math.isfinite(f) for f in wl):
+            raise SensorError(f"wrench: expected finite values, got {wl}")
+        # per axis in floats: numpy's elementwise arithmetic in its order, and np.clip's
+        # max-then-min, bit for bit, without a dozen small-array calls per period
         dt = self.config.dt_s
-        e = np.clip(w - self.wrench_des, -self._emax, self._emax)
-        a = (e - self._D * self.v - self._K * (self.x - self.x_rest)) / self._M
-        self.v = np.clip(self.v + dt * a, -self._vmax, self._vmax)
-        self.x = self.x + dt * self.v
+        wd = self.wrench_des.tolist()
+        v0, x0, xr = self.v.tolist(), self.x.tolist(), self.x_rest.tolist()
+        M, D, K, emax, vmax = self._MDK_emax_vmax
+        v1 = [0.0] * 6
+        x1 = [0.0] * 6
+        for i in range(6):
+            e = wl[i] - wd[i]
+            lo = -emax[i]
+            e = e if e > lo else lo
+            e = e if e < emax[i] else emax[i]
+            a = (e - D[i] * v0[i] - K[i] * (x0[i] - xr[i])) / M[i]
+            vi = v0[i] + dt * a
+            lo = -vmax[i]
+            vi = vi if vi > lo else lo
+            vi = vi if vi < vmax[i] else vmax[i]
+            v1[i] = vi
+            x1[i] = x0[i] + dt * vi
+        self.v = np.array(v1)
+        self.x = np.array(x1)
         return self.v.copy()
 
     def step(self, obs: Observation) -> PoseIncrement:
