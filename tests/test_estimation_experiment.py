@@ -94,3 +94,32 @@ def test_protocol_refuses_bad_values_naming_the_field() -> None:
 def test_bad_trial_count_is_refused(tmp_path: Path) -> None:
     with pytest.raises(ConfigError, match="--trials"):
         estimation.run(_args(tmp_path, trials=0))
+
+
+def test_a_drawn_instance_is_simulated_with_the_nominal_parts_physics() -> None:
+    # ±0.01 mm on Q1's diameters puts half the instances under 0.03 mm of radial clearance,
+    # where PhysicsOptions.for_set picks stiffer options and a 1 ms step: the instance is the
+    # same cell's part, so its contact numerics must be the nominal part's (at 21e7e47 they
+    # were not, and the noisy θ MAE went from 0.26° to 0.59°)
+    from multipih.geometry import load_set
+    from multipih.model.physics import PhysicsOptions
+
+    specs = estimation.make_specs(
+        "Q1",
+        40,
+        drive="wrist",
+        noise=True,
+        friction=None,
+        protocol=estimation.PressProtocol(),
+        seed=0,
+    )
+    tight = [s for s in specs if s["hole_diameter_mm"] - s["peg_diameter_mm"] < 0.059]
+    assert tight, "no instance under 0.03 mm drawn"
+    s = tight[0]
+    assert PhysicsOptions.for_clearance_mm((s["hole_diameter_mm"] - s["peg_diameter_mm"]) / 2) != (
+        PhysicsOptions.for_set(load_set("Q1"))
+    )
+    sim = estimation._sim_for(s)
+    assert sim.peg_set.peg_diameter_mm == s["peg_diameter_mm"]  # the drawn part ...
+    assert sim.setup.scene.physics == PhysicsOptions.for_set(load_set("Q1"))  # ... nominal physics
+    assert sim.model.opt.timestep == pytest.approx(0.002)

@@ -77,6 +77,7 @@ from multipih.experiment.runner import (
 from multipih.geometry import PegHoleSet, load_set
 from multipih.geometry.transforms import inv_T, rot_y_angle_rad
 from multipih.model import SceneConfig
+from multipih.model.physics import PhysicsOptions
 from multipih.sim import InitialDeviation, Outcome, PoseIncrement, SensorConfig, Sim, SimConfig
 
 PAPER_MAE_DEG = {"Q1": 2.25, "Q2": 2.34, "Q3": 2.46}
@@ -172,9 +173,18 @@ def _sim_for(spec: dict[str, Any]) -> Sim:
     sim = _SIM_CACHE.get(key)
     if sim is None:
         _SIM_CACHE.clear()  # one at a time: every trial has its own perturbed geometry
+        # the contact model of the nominal part: an instance drawn within the tolerance is
+        # the same cell's part, so the numerics must not change with it (PhysicsOptions.for_set
+        # on the drawn diameters would pick stiffer options for every instance under 0.03 mm
+        # of clearance — half of Q1's and Q3's ±0.01 mm draws — and move their estimates)
+        nominal_physics = PhysicsOptions.for_set(load_set(spec["set"]))
         sim = Sim(
             peg_set,
-            SceneConfig(drive=spec["drive"], n_segments=int(spec.get("n_segments", N_SEGMENTS))),
+            SceneConfig(
+                drive=spec["drive"],
+                n_segments=int(spec.get("n_segments", N_SEGMENTS)),
+                physics=nominal_physics,
+            ),
             SimConfig(time_limit_s=1e6, force_limit_n=50.0),
             sensor,
         )
