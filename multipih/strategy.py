@@ -25,7 +25,7 @@ import enum
 import math
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass, field, replace
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -50,9 +50,14 @@ from multipih.geometry import PegHoleSet
 from multipih.geometry.derived import tip_entry_dip_m
 from multipih.geometry.transforms import inv_T, make_T, rot_y_angle_rad, roty, rotz
 from multipih.model.scene import SceneInfo
+from multipih.monitoring.jam import JamConfig, JamDetector
+from multipih.monitoring.labels import STATE_NAMES
 from multipih.sim._floats import increment_T
 from multipih.sim.motion import CartesianMove, MotionLimits
 from multipih.sim.types import Command, Observation, PoseIncrement, PoseTarget
+
+if TYPE_CHECKING:
+    from multipih.monitoring.online import OnlineMonitor
 
 
 class Stage(enum.Enum):
@@ -162,6 +167,7 @@ class StrategyConfig:
     motion: MotionLimits = field(default_factory=lambda: MotionLimits(v_lin=0.03, v_rot=0.4))
     stage3: InsertionConfig = field(default_factory=lambda: InsertionConfig(press_out_n=2.0))
     completion: CompletionConfig | None = field(default_factory=CompletionConfig)
+    jam: JamConfig | None = None
     timeout_stage1_s: float = 45.0
     stage1_search_extends_timeout: bool = True
     timeout_stage2_s: float = 20.0
@@ -185,6 +191,8 @@ class StrategyConfig:
             )
         if not isinstance(self.stage3, InsertionConfig):
             raise ConfigError(f"stage3: expected InsertionConfig, got {type(self.stage3).__name__}")
+        if self.jam is not None and not isinstance(self.jam, JamConfig):
+            raise ConfigError(f"jam: expected JamConfig or None, got {type(self.jam).__name__}")
         check_range("mu", self.mu, 0.0, 2.0, lo_open=True, hi_open=True)
         for name in (
             "probe_press_n",
@@ -298,6 +306,9 @@ class ThreeStageStrategy(Controller):
         prior: what the cell's belief says about where the tips land
             (:meth:`multipih.scenario.CellBelief.stage1_prior`); stage 1 searches the top face
             with it. ``None``: no search.
+        monitor: the in-loop contact-state monitor whose state jam detection also asks
+            (``config.jam``; stepped in stage 3 only, by the strategy); ``None``: jam
+            detection from the measurements alone.
     """
 
     def __init__(
@@ -308,9 +319,11 @@ class ThreeStageStrategy(Controller):
         regressor: Regressor | None = None,
         S: Sequence[int] | np.ndarray | None = None,
         prior: Stage1Prior | None = None,
+        monitor: OnlineMonitor | None = None,
     ) -> None:
         self.config = config
         self.prior = prior
+        self.monitor = monitor
         self.peg_set = peg_set
         self.info = info
         self.geometry = PegHoleGeometry.from_diameters(
@@ -360,6 +373,10 @@ class ThreeStageStrategy(Controller):
             if c.completion is not None
             else None
         )
+        self._jam = JamDetector(c.jam, self.info.T_world_h, c.dt_s) if c.jam is not None else None
+        self.jam_backoffs = 0
+        if self.monitor is not None:
+            self.monitor.reset()
         self.inserted = False
         self._t_stage = 0.0 if obs is None else obs.t_s
         self._search_before_s = 0.0
@@ -531,6 +548,8 @@ class ThreeStageStrategy(Controller):
                 self.stage = Stage.DONE
                 self.substate = "inserted"
                 return PoseIncrement.zero()
+            if self._jam is not None and not self._stage3.backing_off:
+                self._watch_for_jam(obs, float(obs_phat.wrench_pbar[2]))
             return self._from_phat(self._stage3.step(obs_phat))
         if self.stage is Stage.RETRACT:
             cmd = self._next_move(obs)
@@ -539,6 +558,27 @@ class ThreeStageStrategy(Controller):
                 self.substate = "done"
             return cmd
         return PoseIncrement.zero()
+
+    def _watch_for_jam(self, obs: Observation, f_axial_n: float) -> None:
+        """Jam detection (``config.jam``): back off when the plate presses without going down,
+        short of the bottom (and, with a monitor, in one of the jam's states)."""
+        jam = self.config.jam
+        assert jam is not None and self._jam is not None
+        state = None
+        if self.monitor is not None:
+            state = STATE_NAMES[int(self.monitor.update(obs).state)]
+        if self._jam.update(obs, f_axial_n, state) and self.jam_backoffs < jam.max_retries:
+            self.jam_backoffs += 1
+            self._event(
+                obs.t_s,
+                "jam_backoff",
+                height_m=self._jam.height_m,
+                state=state,
+                n=self.jam_backoffs,
+                lift_m=jam.backoff_m,
+            )
+            self._stage3.back_off(jam.backoff_m)
+            self._jam.reset()
 
     def _in_phat(self, obs: Observation) -> Observation:
         """The observation with the reading in {p̂} (same origin O_p̄, axes turned by θ̂)."""

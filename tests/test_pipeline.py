@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import argparse
 import json
 import math
 from pathlib import Path
@@ -95,3 +96,17 @@ def test_a_packaged_skill_is_refused_for_a_spec_that_only_shares_its_name() -> N
     from multipih.experiment.pipeline import _check_skill_part
 
     _check_skill_part(q1.replace(chamfer_mm=0.5))
+
+
+def test_jam_detection_reaches_the_strategy_only_when_asked() -> None:
+    from multipih.experiment import pipeline
+    from multipih.monitoring.jam import JamConfig
+
+    sim = Sim(load_set("Q1"), SceneConfig(drive="wrist"))
+    assert make_strategy(sim).config.jam is None
+    st = make_strategy(sim, jam=JamConfig(window_s=0.5))
+    assert st.config.jam == JamConfig(window_s=0.5) and st.monitor is None
+    ap = argparse.ArgumentParser()
+    pipeline.add_arguments(ap)
+    assert ap.parse_args(["--out", "x", "--jam"]).jam is True
+    assert ap.parse_args(["--out", "x"]).jam is False

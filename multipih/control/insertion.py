@@ -367,6 +367,7 @@ class InsertionController(Controller):
         self._last_omega = 0.0
         self._z_travel = 0.0  # commanded z since reset [m]
         self._z_contact = 0.0  # ... at the first contact (0 until then)
+        self._backoff_left_m = 0.0  # lift still to do (back_off) [m]
         self._a_d = min(1.0, cfg.dt_s / cfg.kd_tau_s)
 
     # -- Controller API ----------------------------------------------------------------------
@@ -387,10 +388,58 @@ class InsertionController(Controller):
         self._last_omega = 0.0
         self._z_travel = 0.0
         self._z_contact = 0.0
+        self._backoff_left_m = 0.0
+
+    def back_off(self, lift_m: float) -> None:
+        """Lift the plate by ``lift_m`` along z at ``approach_vz`` (x, y and the rotations
+        held), then come down again as from a first approach: guarded at ``approach_vz`` until
+        the press is held again (jam detection, :mod:`multipih.monitoring.jam`). The stroke's
+        zones keep counting from the first contact.
+
+        Raises:
+            ConfigError: a lift that is not a finite value > 0.
+        """
+        self._backoff_left_m = check_positive("lift_m", lift_m)
+
+    @property
+    def backing_off(self) -> bool:
+        """Whether a back-off lift is under way."""
+        return self._backoff_left_m > 0.0
 
     def step(self, obs: Observation) -> PoseIncrement:
         """One period of Algorithm 1."""
+        if self._backoff_left_m > 0.0:
+            return self._backoff_step(obs)
         return self._step(obs, None)
+
+    def _backoff_step(self, obs: Observation) -> PoseIncrement:
+        cfg = self.config
+        dz = min(cfg.approach_vz * cfg.dt_s, self._backoff_left_m)
+        self._backoff_left_m -= dz
+        if self._backoff_left_m <= 1e-12:
+            self._backoff_left_m = 0.0
+            # down again as at the first approach: guarded until the press is held
+            self._loaded = False
+            self._t_in_contact = 0.0
+            self._met_press = False
+            self._e_prev = math.nan
+            self._de = 0.0
+        self._z_travel += dz
+        self._last_omega = 0.0
+        n = self._n
+        if n < self._log_t.shape[0]:
+            w = obs.wrench_pbar
+            self._log_t[n] = obs.t_s
+            self._log_sp[n] = math.nan
+            self._log_q[n] = math.nan
+            self._log_branch[n] = BRANCH_HOLD
+            self._log_omega[n] = 0.0
+            self._log_w[n] = (float(w[0]), float(w[2]), float(w[4]))
+            self._n = n + 1
+        self._k += 1
+        d = np.zeros(6)
+        d[2] = dz
+        return PoseIncrement(d)
 
     def step_with_omega(self, obs: Observation, omega_y: float) -> PoseIncrement:
         """One period with β's rate given from outside (a demonstrator); the rest as in ``step``."""

@@ -55,6 +55,7 @@ from multipih.experiment.stage1 import (
 )
 from multipih.geometry import PegHoleSet, load_set
 from multipih.model import SceneConfig
+from multipih.monitoring.jam import JamConfig
 from multipih.scenario import CellBelief, TruthSpread, cell_friction, draw_scenario
 from multipih.sim import InitialDeviation, Observation, PoseIncrement, SensorConfig, Sim, SimConfig
 from multipih.strategy import Stage, StrategyConfig, ThreeStageStrategy
@@ -82,6 +83,8 @@ def make_strategy(
     search: str = "directed",
     skill: Skill | None = None,
     part: PegHoleSet | None = None,
+    jam: JamConfig | None = None,
+    monitor: Any = None,
 ) -> ThreeStageStrategy:
     """The strategy for a simulator's set, with the set's learned skill and calibrated μ*;
     stage 1 searches with the belief's prior (default :func:`cell_belief`).
@@ -91,7 +94,8 @@ def make_strategy(
     strategy refuses (:func:`resolve_skill`): the spec's friction is a nominal (handbook) value
     — in the simulator it *is* the true μ, so using it as μ* would leak the truth. ``part``:
     the nominal spec the cell knows (default the simulator's; a cell with a drawn true
-    friction, :func:`multipih.scenario.cell_friction`, simulates another μ).
+    friction, :func:`multipih.scenario.cell_friction`, simulates another μ). ``jam``: stage 3's
+    jam detection (off by default), with ``monitor`` (an ``OnlineMonitor``) for its state.
     """
     from dataclasses import replace
 
@@ -117,6 +121,7 @@ def make_strategy(
         mu=mu_star,
         stage3=stage3,
         search=replace(base.search, pattern=search),
+        jam=jam,
     )
     belief = belief or cell_belief(nominal, skill)
     return ThreeStageStrategy(
@@ -126,6 +131,7 @@ def make_strategy(
         regressor=skill.regressor if skill else None,
         S=skill.S if skill else None,
         prior=belief.stage1_prior(nominal),
+        monitor=monitor,
     )
 
 
@@ -341,6 +347,7 @@ def pipeline_trial(spec: dict[str, Any]) -> dict[str, Any]:
     # (a packaged skill has no θ₀ of its own: the default belief, as before bundles)
     belief = cell_belief(part, skill, spread) if skill is not None else None
     scn = draw_scenario(part, rng, spread, belief=belief)
+    jam = JamConfig() if spec.get("jam") else None
     strategy = make_strategy(
         sim,
         seed=int(spec["seed"]),
@@ -348,6 +355,9 @@ def pipeline_trial(spec: dict[str, Any]) -> dict[str, Any]:
         search=spec.get("search", "directed"),
         skill=skill,
         part=part,
+        jam=jam,
+        # the jam's monitor is the strategy's own (the scorer's below only reads)
+        monitor=_monitor_for(sim, spec.get("monitor")) if jam is not None else None,
     )
     # score every stage-1 declaration against the truth (the strategy never sees this)
     declarations: list[dict[str, Any]] = []
@@ -388,6 +398,8 @@ def pipeline_trial(spec: dict[str, Any]) -> dict[str, Any]:
             "declaration_why": ";".join(d["why"] for d in declarations if not d["ok"]),
         }
     )
+    if jam is not None:
+        row["jam_backoffs"] = strategy.jam_backoffs
     if score is not None:
         row.update(score.row())
     if ep is not None:
@@ -413,12 +425,20 @@ def _in_loop_monitor(sim: Sim, monitor: str | None) -> Any:
     if not monitor:
         return None
     from multipih.experiment.monitoring import InLoopScore
+
+    return InLoopScore(sim, _monitor_for(sim, monitor))
+
+
+def _monitor_for(sim: Sim, monitor: str | None) -> Any:
+    """The ``OnlineMonitor`` of ``--monitor`` (a file or ``"packaged"``), or None."""
+    if not monitor:
+        return None
     from multipih.monitoring.online import OnlineMonitor, packaged_monitor
 
     path = packaged_monitor(sim.peg_set.name) if monitor == "packaged" else Path(monitor)
     if monitor == "packaged":
         _check_skill_part(sim.peg_set)  # the packaged monitor was trained on the packaged part
-    return InLoopScore(sim, OnlineMonitor.load(path, sim.info.T_world_h))
+    return OnlineMonitor.load(path, sim.info.T_world_h)
 
 
 def check_monitor(name: str, value: str | None, sets: list[str]) -> str | None:
@@ -478,6 +498,13 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
         help="run the contact-state monitor in the loop and score it against the truth: a "
         "monitor file from `multipih experiment monitoring`, or none for the set's packaged one "
         "(default: no monitor)",
+    )
+    p.add_argument(
+        "--jam",
+        action="store_true",
+        help="stage 3's jam detection: back off when the plate presses without going down "
+        "short of the bottom (with --monitor, only in the monitor's touch or tilted state; "
+        "multipih.monitoring.jam) (default: off)",
     )
     p.add_argument(
         "--skill",
@@ -541,6 +568,7 @@ def run(args: argparse.Namespace) -> int:
             "scenario": args.scenario or "honest",
             "search": args.search,
             "monitor": monitor,
+            **({"jam": True} if getattr(args, "jam", False) else {}),
             "out": str(out),
             **({"skill": str(Path(skill_dir).resolve())} if skill_dir else {}),
             **({"true_mu": true_mu[s]} if true_mu[s] is not None else {}),
@@ -560,6 +588,8 @@ def run(args: argparse.Namespace) -> int:
     }
     if monitor:  # (absent when off: folders made before the option resume as they were)
         settings["monitor"] = monitor
+    if getattr(args, "jam", False):  # likewise
+        settings["jam"] = asdict(JamConfig())
     if bundle is not None and skill_dir:  # likewise: the bundle's content, not only its path
         settings["skill"] = {"path": str(Path(skill_dir).resolve()), **skill_digest(skill_dir)}
     if f_spread:
