@@ -451,3 +451,14 @@ def test_a_flickering_track_is_drawn_from_the_plots_frames() -> None:
     assert len(seg) <= idx.size
     assert seg[0]["k0"] == 0 and seg[-1]["k1"] == n
     assert all(a["k1"] == b["k0"] and a["t1"] == b["t0"] for a, b in itertools.pairwise(seg))
+
+
+def test_events_get_human_names_including_a_jam_back_off():
+    assert tl.event_name({"kind": "inserted"}) == "insertion declared complete"
+    assert tl.event_name({"kind": "tare"}) == "tare (sensor zeroed)"
+    assert (
+        tl.event_name({"kind": "jam_backoff", "lift_m": 0.001, "n": 2})
+        == "jam: back off 1.0 mm (#2)"
+    )
+    assert tl.event_name({"kind": "jam_backoff"}) == "jam"
+    assert tl.event_name({"kind": "something_new"}) == "something new"

@@ -302,6 +302,11 @@ def event_name(ev: dict[str, Any]) -> str:
         return f"hole yaw: ψ {_deg(ev.get('yaw_rad'))}"
     if kind == "inserted":
         return "insertion declared complete"
+    if kind == "jam_backoff":
+        lift = ev.get("lift_m")
+        n = ev.get("n")
+        what = f"jam: back off {lift * 1e3:.1f} mm" if isinstance(lift, (int, float)) else "jam"
+        return what + (f" (#{n})" if isinstance(n, int) else "")
     if kind in ("abort", "retry"):
         return f"{kind}: {ev.get('reason', '')}".rstrip(": ")
     return kind.replace("_", " ")
