@@ -23,7 +23,7 @@ from __future__ import annotations
 
 import enum
 import math
-from collections.abc import Iterator, Sequence
+from collections.abc import Generator, Iterator, Sequence
 from dataclasses import dataclass, field, replace
 from typing import TYPE_CHECKING, Any
 
@@ -93,6 +93,11 @@ class StrategyConfig:
         tare_wait_s: hold still this long in free space before zeroing [s].
         tare_before_stage3: zero the sensor again after the compensating moves, in free
             space above the holes, before stage 3.
+        spread_estimate: stage 2's estimate-and-plan over three control steps — the tilt
+            estimate; its event and the compensation's poses; the first move — the robot
+            holding still for two of them, instead of in the one step that ends the rock
+            (~1.4 ms here, over a 2 ms period's 1 ms budget: docs/performance.md); off by
+            default (the results so far were made without it).
         wedge: use the 3-D edge-friction statics (see docs/statics.md).
         fit_moment_bias: fit a constant moment bias with θ (needs a varying press).
         theta_bounds_deg: θ search interval [deg].
@@ -155,6 +160,7 @@ class StrategyConfig:
     tare_lift_m: float = 0.0015
     tare_wait_s: float = 0.3
     tare_before_stage3: bool = True
+    spread_estimate: bool = False
     wedge: bool = True
     fit_moment_bias: bool = False
     theta_bounds_deg: tuple[float, float] = (5.0, 70.0)
@@ -402,6 +408,9 @@ class ThreeStageStrategy(Controller):
         self._betas: list[float] = []
         self._press: AdmittanceController | None = None
         self._lift_done: float | None = None
+        # the estimate-and-plan under way (its chunks, :meth:`_estimate_chunk`)
+        self._pending: Generator[None, Observation, Command] | None = None
+        self._pending_started = False
 
     def _lift(self, height_m: float) -> None:
         """Plan a ruckig move of the commanded pose up the nominal hole axis by ``height_m``."""
@@ -637,6 +646,8 @@ class ThreeStageStrategy(Controller):
         t = obs.t_s
         if t - self._t_stage > c.timeout_stage2_s:
             return self._abort(obs, f"stage 2: not done within {c.timeout_stage2_s} s")
+        if self.substate == "estimate":  # spread_estimate: the next chunk, the robot still
+            return self._estimate_chunk(obs)
         if self.substate == "lift":
             # leave contact, hold still in free space, zero the sensor (its bias has drifted
             # through stage 1), come back down under force control to the same state
@@ -676,7 +687,14 @@ class ThreeStageStrategy(Controller):
                     self._window.append(obs.wrench_pbar.copy())
                     self._betas.append(self._beta(obs))
                 if t - self._t_rock >= c.probe_rock_s:
-                    return self._estimate_and_plan(obs)
+                    self._pending = self._estimate_and_plan(obs)
+                    if c.spread_estimate:
+                        self.substate = "estimate"
+                        return self._estimate_chunk(obs)
+                    while True:  # all chunks in this step
+                        cmd = self._estimate_chunk(obs)
+                        if self._pending is None:
+                            return cmd
             return PoseIncrement(v * c.dt_s)
         # the compensating moves, then (in free space, above the holes) a fresh zero of the
         # sensor: its bias has walked since the zero before the press
@@ -694,7 +712,27 @@ class ThreeStageStrategy(Controller):
             self._event(t, "tare")
         return PoseIncrement(np.zeros(6), tare=c.tare_before_stage3)
 
-    def _estimate_and_plan(self, obs: Observation) -> Command:
+    def _estimate_chunk(self, obs: Observation) -> Command:
+        """Run the pending estimate-and-plan's next chunk: hold still after it, or (its last)
+        the command it ends with."""
+        assert self._pending is not None
+        try:
+            if self._pending_started:
+                self._pending.send(obs)
+            else:  # (a generator's first step takes no value: it runs to its first yield)
+                next(self._pending)
+        except StopIteration as done:
+            self._pending = None
+            self._pending_started = False
+            cmd: Command = done.value
+            return cmd
+        self._pending_started = True
+        return PoseIncrement.zero()
+
+    def _estimate_and_plan(self, obs: Observation) -> Generator[None, Observation, Command]:
+        """Estimate θ from the window and plan the compensation, in chunks: each ``yield``
+        hands the control step back (``spread_estimate``: the robot holds still until the next
+        step ``send``s its observation); the return value is the step's command."""
         c = self.config
         lo, hi = (math.radians(v) for v in c.theta_bounds_deg)
         W = np.asarray(self._window)
@@ -716,6 +754,7 @@ class ThreeStageStrategy(Controller):
             )
         except EstimationError as exc:
             return self._retry_or_abort(obs, f"stage 2: estimation refused its window: {exc}")
+        obs = yield
         self.estimate = est
         theta_grasp = est.theta_rad - float(beta.mean())
         self.theta_hat_rad = theta_grasp
@@ -733,7 +772,9 @@ class ThreeStageStrategy(Controller):
         )
         if not est.success:
             return self._retry_or_abort(obs, f"stage 2: estimate failed: {est.message}")
-        self._plan_compensation(obs, theta_grasp)
+        poses = self._plan_compensation(obs, theta_grasp)
+        obs = yield
+        self._start_compensation(*poses)
         self.substate = "compensate"
         return self._next_move(obs)
 
@@ -756,8 +797,11 @@ class ThreeStageStrategy(Controller):
                 return None
         return self._grid
 
-    def _plan_compensation(self, obs: Observation, theta_grasp: float) -> None:
-        """Lift, turn the plate upright about O_p̄ and centre it, return above the holes."""
+    def _plan_compensation(
+        self, obs: Observation, theta_grasp: float
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """The compensation's poses: lift, turn the plate upright about O_p̄ and centre it,
+        return above the holes (T0 → T1 → T2 → T3)."""
         c = self.config
         beta_now = self._beta(obs)
         plate = theta_grasp + beta_now  # the plate's tilt now (estimated)
@@ -795,11 +839,17 @@ class ThreeStageStrategy(Controller):
             math.radians(c.return_tilt_margin_deg)
         )
         T3[:3, 3] = T3[:3, 3] + T_h[:3, 2] * (l + gap - p_h[2])
-        # the first move now, the others when the chain reaches them (a move depends on its
-        # two poses only, so its targets are the same; it keeps the estimating control step
-        # short)
-        first = CartesianMove(T0, T1, c.motion)
         self._event(obs.t_s, "compensation", lift_m=lift, turn_rad=entry - plate, shift_m=-offset)
+        return T0, T1, T2, T3
+
+    def _start_compensation(
+        self, T0: np.ndarray, T1: np.ndarray, T2: np.ndarray, T3: np.ndarray
+    ) -> None:
+        """The compensating moves: the first planned now, the others when the chain reaches
+        them (a move depends on its two poses only, so its targets are the same; it keeps the
+        estimating control step short)."""
+        c = self.config
+        first = CartesianMove(T0, T1, c.motion)
 
         def chain() -> Iterator[PoseTarget]:
             yield from first.targets(c.dt_s)

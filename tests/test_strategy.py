@@ -129,7 +129,8 @@ def test_hole_yaw_is_read_off_the_flange_in_the_constrained_state(psi_deg: float
     # the compensation turns about the measured Y: the plate (tilted θ about Y_p̄) ends at the
     # entry tilt about the yawed holes' Y, its Y still along them
     st._T_cmd = T_pbar.copy()
-    st._plan_compensation(obs, theta)  # the plate stands at θ − 0.01 and turns to the entry tilt
+    # the plate stands at θ − 0.01 and turns to the entry tilt
+    st._start_compensation(*st._plan_compensation(obs, theta))
     assert st._moves is not None
     last = list(st._moves)[-1].T_world_pbar
     R_hhat_pbar = (T_h[:3, :3] @ rotz(psi)).T @ last[:3, :3]
@@ -165,3 +166,40 @@ def test_stage1_limit_makes_room_for_the_search_the_belief_plans() -> None:
     assert fixed.stage1_timeout_s == cfg.timeout_stage1_s
     # without a search, the limit is the configured one
     assert ThreeStageStrategy(cfg, peg_set, info).stage1_timeout_s == cfg.timeout_stage1_s
+
+
+def test_a_spread_estimate_gives_the_same_estimate_a_few_held_steps_later() -> None:
+    """``spread_estimate``: the estimate-and-plan over three control steps, the robot holding
+    still for two, gives the one-step estimate exactly (the same window), and the compensation
+    starts two steps later from the same pose."""
+    from dataclasses import replace
+
+    from multipih.experiment.pipeline import PIPELINE_SIM, make_strategy
+    from multipih.scenario import draw_scenario
+    from multipih.sim import SensorConfig, Sim
+
+    ps = load_set("Q1")
+    runs = {}
+    for spread in (False, True):
+        sim = Sim(ps, SceneConfig(drive="wrist"), PIPELINE_SIM, SensorConfig())
+        scn = draw_scenario(ps, np.random.default_rng(0))
+        st = make_strategy(sim, seed=0, belief=scn.belief)
+        st.config = replace(st.config, spread_estimate=spread)
+        obs = sim.reset(seed=0, deviation=scn.truth)
+        st.reset(obs)
+        cmds = []
+        while not sim.done and (st.estimate is None or len(cmds) < 6):
+            cmd = st.step(obs)
+            if st.estimate is not None:
+                cmds.append(cmd)
+            obs = sim.step(cmd)
+        assert st.estimate is not None, sim.outcome
+        runs[spread] = (st.estimate, cmds, st.substate)
+    (est1, cmds1, _), (est4, cmds4, _) = runs[False], runs[True]
+    assert est4.theta_rad == est1.theta_rad and est4.theta_std_rad == est1.theta_std_rad
+    # one step: the first compensation target at once; spread: the estimate in the rock's
+    # last step (held), its plan in the next (held: the first recorded here), then the target
+    assert not isinstance(cmds1[0], PoseIncrement)
+    assert isinstance(cmds4[0], PoseIncrement) and not cmds4[0].delta_pbar.any()
+    assert not isinstance(cmds4[1], PoseIncrement)
+    np.testing.assert_allclose(cmds4[1].T_world_pbar, cmds1[0].T_world_pbar, atol=1e-9)
