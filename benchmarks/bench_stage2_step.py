@@ -6,7 +6,8 @@ default) and spread over three (``StrategyConfig.spread_estimate``), in one run.
 The demo episode (Q1, seed 0), A and B alternating per round; every ``strategy.step`` timed with
 the process's CPU clock (``time.process_time``: the machine may be loaded). Prints, per mode and
 stage, the max, p99.9 and median of one step over the rounds' pooled steps, and the steps over
-1 ms. Printed, never asserted (issue #16's goal: no control step over 1 ms).
+1 ms; per episode its three slowest steps (the first episode of a process is the coldest).
+Printed, never asserted (issue #16's goal: no control step over 1 ms).
 """
 
 from __future__ import annotations
@@ -34,14 +35,20 @@ def one_episode(spread: bool, drive: str) -> dict[str, list[float]]:
     obs = sim.reset(seed=0, deviation=scn.truth)
     st.reset(obs)
     per_stage: dict[str, list[float]] = defaultdict(list)
+    slowest: list[tuple[float, float, str]] = []
     clock = time.process_time
-    while not sim.done and st.stage.value not in ("done", "failed"):
-        stage = st.stage.value
+    while not sim.done and st.stage.value != "done":
+        stage, sub = st.stage.value, st.substate
         t0 = clock()
         cmd = st.step(obs)
-        per_stage[stage].append(clock() - t0)
+        dt = clock() - t0
+        per_stage[stage].append(dt)
+        slowest.append((dt, obs.t_s, f"{stage} {sub} -> {st.substate}"))
         obs = sim.step(cmd)
     per_stage["_outcome"] = [float(bool(sim.outcome.success or st.inserted))]
+    slowest.sort(reverse=True)
+    for dt, t_s, what in slowest[:3]:
+        print(f"    slow step: {dt * 1e3:.3f} ms at t = {t_s:.3f} s, {what}")
     return per_stage
 
 

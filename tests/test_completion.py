@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import pytest
 
@@ -130,3 +132,41 @@ def test_a_plate_still_rotating_flat_on_an_edge_is_not_complete() -> None:
             done_at = k * DT
             break
     assert done_at is not None and done_at >= 0.4 + 0.2 - 0.1, done_at
+
+
+def test_the_still_test_on_the_ring_is_the_per_rotation_sum_bit_for_bit():
+    # the window's orientations live in a ring and are compared with the oldest in one product;
+    # the reference is the former per-rotation np.sum(R0 * R) over a deque
+    from collections import deque
+
+    from multipih.geometry.transforms import so3_exp
+
+    rng = np.random.default_rng(3)
+    det = CompletionDetector(CompletionConfig(window_s=0.02), np.eye(4), 0.002)  # 10 periods
+    ref: deque = deque(maxlen=11)
+    for i in range(400):
+        R = so3_exp(rng.normal(size=3) * (1e-4 if i % 50 < 40 else 5e-3))
+        T = np.eye(4)
+        T[:3, :3] = R
+        T[2, 3] = 1e-4 if i % 97 else 1e-2  # now and then above the depth: the window restarts
+        if T[2, 3] > det.config.depth_tol_m:
+            ref.clear()
+        else:
+            ref.append(R.copy())
+        det.complete = False  # look at every step's verdict, not only the first
+        obs = Observation(
+            t_s=0.002 * i,
+            wrench_pbar=np.array([0.0, 0.0, 5.0, 0.0, 0.0, 0.0]),
+            T_world_flange=T,
+            T_world_pbar=T,
+            q=np.zeros(6),
+            qd=np.zeros(6),
+        )
+        got = det.update(obs, 5.0)
+        if len(ref) == 11:
+            R0 = ref[0]
+            cos_min = min(0.5 * (float(np.sum(R0 * Q)) - 1.0) for Q in ref)
+            want = cos_min > math.cos(det.config.still_rad)
+        else:
+            want = False
+        assert got == want, i

@@ -82,9 +82,19 @@ class CompletionDetector:
     def reset(self) -> None:
         self._heights: deque[float] = deque(maxlen=self._n + 1)
         self._forces: deque[float] = deque(maxlen=self._n + 1)
-        self._rotations: deque[np.ndarray] = deque(maxlen=self._n + 1)
+        # the window's flange orientations, a ring of flattened 3x3s (the oldest at _i_rot when
+        # full): the "still" test compares them all with the oldest in one product per step
+        self._rot = np.empty((self._n + 1, 9))
+        self._n_rot = 0
+        self._i_rot = 0
         self.complete = False
         self.height_m = float("nan")
+
+    def _clear(self) -> None:
+        self._heights.clear()
+        self._forces.clear()
+        self._n_rot = 0
+        self._i_rot = 0
 
     def update(self, obs: Observation, f_axial_n: float) -> bool:
         """Feed one period (the measured pose and the axial reading, > 0 pushing); True once
@@ -96,20 +106,23 @@ class CompletionDetector:
         h = float(self._T_h_world[2, :3] @ p + self._T_h_world[2, 3])
         self.height_m = h
         if h > c.depth_tol_m:
-            self._heights.clear()
-            self._forces.clear()
-            self._rotations.clear()
+            self._clear()
             return False
         self._heights.append(h)
         self._forces.append(float(f_axial_n))
-        self._rotations.append(obs.T_world_pbar[:3, :3].copy())
+        cap = self._rot.shape[0]
+        self._rot[self._i_rot] = obs.T_world_pbar[:3, :3].ravel()
+        self._i_rot = (self._i_rot + 1) % cap
+        self._n_rot = min(self._n_rot + 1, cap)
         if len(self._heights) <= self._n:
             return False
         still = max(self._heights) - min(self._heights) < c.still_m
         if still:
-            # the largest turn from the window's first orientation: cos from the trace
-            R0 = self._rotations[0]
-            cos_min = min(0.5 * (float(np.sum(R0 * R)) - 1.0) for R in self._rotations)
+            # the largest turn from the window's first orientation: cos from the trace (each
+            # row's sum is np.sum of that 3x3's products, the same nine-element reduction)
+            R0 = self._rot[self._i_rot if self._n_rot == cap else 0]
+            traces = (self._rot[: self._n_rot] * R0).sum(axis=1)
+            cos_min = float((0.5 * (traces - 1.0)).min())
             still = cos_min > math.cos(c.still_rad)
         pressing = sum(self._forces) / len(self._forces) >= c.min_force_n
         self.complete = still and pressing
