@@ -110,3 +110,32 @@ def test_jam_detection_reaches_the_strategy_only_when_asked() -> None:
     pipeline.add_arguments(ap)
     assert ap.parse_args(["--out", "x", "--jam"]).jam is True
     assert ap.parse_args(["--out", "x"]).jam is False
+
+
+def test_the_summary_counts_jam_back_offs_only_with_jam_detection(tmp_path: Path) -> None:
+    from multipih.experiment import pipeline
+
+    base = {
+        "set": "Q2",
+        "success": True,
+        "outcome": "success",
+        "total_time_s": 30.0,
+        "theta_err_deg": 0.2,
+        "declared_inserted": True,
+        "full_depth_t_s": 29.7,
+        "stage1_time_s": 15.0,
+        "stage2_time_s": 5.0,
+        "stage3_time_s": 10.0,
+    }
+    rows = [{**base, "id": f"r{i}"} for i in range(3)]
+    plain = pipeline.summarise(rows, ["Q2"])
+    assert "jam_backoffs" not in plain["Q2"]
+    jam_rows = [
+        {**rows[0], "jam_backoffs": 0},
+        {**rows[1], "jam_backoffs": 2},
+        {**rows[2], "jam_backoffs": 1, "success": False, "outcome": "timeout"},
+    ]
+    s = pipeline.summarise(jam_rows, ["Q2"])["Q2"]
+    assert (s["jam_backoffs"], s["jam_episodes"], s["jam_episodes_inserted"]) == (3, 2, 1)
+    pipeline.write_tables(tmp_path, jam_rows, pipeline.summarise(jam_rows, ["Q2"]))
+    assert "| Q2 | 3 | 2 | 1 |" in (tmp_path / "pipeline.md").read_text()

@@ -691,6 +691,11 @@ def summarise(rows: list[dict[str, Any]], sets: list[str]) -> dict[str, Any]:
             )
             entry["monitor_us_median"] = _mean([r.get("monitor_us_median") for r in rs])
             entry["monitor_us_max"] = _max([r.get("monitor_us_max") for r in rs])
+        if any("jam_backoffs" in r for r in rs):  # --jam: how often it backed off, and then
+            backed = [r for r in rs if int(r.get("jam_backoffs", 0)) > 0]
+            entry["jam_backoffs"] = sum(int(r.get("jam_backoffs", 0)) for r in rs)
+            entry["jam_episodes"] = len(backed)
+            entry["jam_episodes_inserted"] = sum(1 for r in backed if r.get("success"))
         for st in ("stage1", "stage2", "stage3"):
             v = np.array(
                 [
@@ -776,5 +781,20 @@ def write_tables(out: Path, rows: list[dict[str, Any]], summary: dict[str, Any])
                 f"({100 * e['monitor_agreement_min']:.1f} %) | "
                 f"{100 * e['monitor_stage_conflict_mean']:.1f} % | "
                 f"{e['monitor_us_median']:.0f} / {e['monitor_us_max']:.0f} |"
+            )
+    jam = [(s, e) for s, e in summary.items() if not s.startswith("_") and "jam_backoffs" in e]
+    if jam:
+        lines += [
+            "",
+            "Stage 3's jam detection (`--jam`): back-offs, the episodes with one, and of those the "
+            "inserted:",
+            "",
+            "| set | back-offs | episodes with a back-off | of which inserted |",
+            "|---|---|---|---|",
+        ]
+        for s, e in jam:
+            lines.append(
+                f"| {s} | {e['jam_backoffs']} | {e['jam_episodes']} | "
+                f"{e['jam_episodes_inserted']} |"
             )
     (out / "pipeline.md").write_text("\n".join(lines) + "\n", encoding="utf-8")
