@@ -379,7 +379,11 @@ class ThreeStageStrategy(Controller):
             if c.completion is not None
             else None
         )
-        self._jam = JamDetector(c.jam, self.info.T_world_h, c.dt_s) if c.jam is not None else None
+        self._jam = (
+            JamDetector(c.jam, self.info.T_world_h, c.dt_s, self.peg_set.peg_length_m)
+            if c.jam is not None
+            else None
+        )
         self.jam_backoffs = 0
         if self.monitor is not None:
             self.monitor.reset()

@@ -38,7 +38,7 @@ def _feed(det: JamDetector, heights, fz=5.0, state=None) -> list[bool]:
 
 def test_a_stalled_press_short_of_the_bottom_is_a_jam_after_the_window():
     cfg = JamConfig(window_s=0.1)  # 50 periods
-    det = JamDetector(cfg, np.eye(4), 0.002)
+    det = JamDetector(cfg, np.eye(4), 0.002, 0.04)
     out = _feed(det, [0.005] * 60)
     assert not any(out[:49]) and all(out[49:])
     assert det.height_m == pytest.approx(0.005)
@@ -46,22 +46,42 @@ def test_a_stalled_press_short_of_the_bottom_is_a_jam_after_the_window():
 
 def test_no_jam_at_the_bottom_while_moving_or_without_a_press():
     cfg = JamConfig(window_s=0.1)
-    at_bottom = JamDetector(cfg, np.eye(4), 0.002)
+    at_bottom = JamDetector(cfg, np.eye(4), 0.002, 0.04)
     assert not any(_feed(at_bottom, [0.0002] * 100))  # the completion rule's business
-    moving = JamDetector(cfg, np.eye(4), 0.002)
+    moving = JamDetector(cfg, np.eye(4), 0.002, 0.04)
     assert not any(_feed(moving, 0.005 - 1e-5 * np.arange(100)))  # 0.5 mm/s going down
-    light = JamDetector(cfg, np.eye(4), 0.002)
+    light = JamDetector(cfg, np.eye(4), 0.002, 0.04)
     assert not any(_feed(light, [0.005] * 100, fz=1.0))  # not pressing
+
+
+def test_no_jam_at_the_entry_or_while_the_plate_turns():
+    # the tilted entry presses in place while the impedance turns the plate upright (measured:
+    # the first rule fired there on Q3 seed 1013, backed off twice and the episode timed out)
+    from multipih.geometry.transforms import roty
+
+    cfg = JamConfig(window_s=0.1)
+    entry = JamDetector(cfg, np.eye(4), 0.002, 0.04)
+    assert not any(_feed(entry, [0.0395] * 100))  # tips 0.5 mm in: not min_depth_m yet
+    turning = JamDetector(cfg, np.eye(4), 0.002, 0.04)
+    out = []
+    for i in range(100):
+        o = _obs(0.005, 5.0, 0.002 * i)
+        T = o.T_world_pbar.copy()
+        T[:3, :3] = roty(0.02 * 0.002 * i)  # 0.02 rad/s: 2 mrad over the window
+        out.append(turning.update(replace(o, T_world_pbar=T), 5.0, None))
+    assert not any(out)
+    with pytest.raises(ConfigError, match="stroke_m"):
+        JamDetector(cfg, np.eye(4), 0.002, 0.0)
 
 
 def test_the_monitors_state_gates_the_jam():
     cfg = JamConfig(window_s=0.1)
-    aligned = JamDetector(cfg, np.eye(4), 0.002)
+    aligned = JamDetector(cfg, np.eye(4), 0.002, 0.04)
     assert not any(_feed(aligned, [0.005] * 100, state="aligned"))
-    tilted = JamDetector(cfg, np.eye(4), 0.002)
+    tilted = JamDetector(cfg, np.eye(4), 0.002, 0.04)
     assert any(_feed(tilted, [0.005] * 100, state="tilted"))
     # a state outside the jam's breaks the window: it starts again
-    det = JamDetector(cfg, np.eye(4), 0.002)
+    det = JamDetector(cfg, np.eye(4), 0.002, 0.04)
     out = _feed(det, [0.005] * 40, state="touch") + _feed(det, [0.005], state="aligned")
     out += _feed(det, [0.005] * 40, state="touch")
     assert not any(out)
