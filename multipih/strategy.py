@@ -414,7 +414,6 @@ class ThreeStageStrategy(Controller):
         self._lift_done: float | None = None
         # the estimate-and-plan under way (its chunks, :meth:`_estimate_chunk`)
         self._pending: Generator[None, Observation, Command] | None = None
-        self._pending_started = False
 
     def _lift(self, height_m: float) -> None:
         """Plan a ruckig move of the commanded pose up the nominal hole axis by ``height_m``."""
@@ -562,7 +561,7 @@ class ThreeStageStrategy(Controller):
                 self.substate = "inserted"
                 return PoseIncrement.zero()
             if self._jam is not None and not self._stage3.backing_off:
-                self._watch_for_jam(obs, float(obs_phat.wrench_pbar[2]))
+                self._watch_for_jam(self._jam, obs, float(obs_phat.wrench_pbar[2]))
             return self._from_phat(self._stage3.step(obs_phat))
         if self.stage is Stage.RETRACT:
             cmd = self._next_move(obs)
@@ -572,26 +571,26 @@ class ThreeStageStrategy(Controller):
             return cmd
         return PoseIncrement.zero()
 
-    def _watch_for_jam(self, obs: Observation, f_axial_n: float) -> None:
-        """Jam detection (``config.jam``): back off when the plate presses without going down,
-        short of the bottom (and, with a monitor, in one of the jam's states)."""
-        jam = self.config.jam
-        assert jam is not None and self._jam is not None
+    def _watch_for_jam(self, detector: JamDetector, obs: Observation, f_axial_n: float) -> None:
+        """Jam detection (``config.jam``, its ``detector``): back off when the plate presses
+        without going down, short of the bottom (and, with a monitor, in one of the jam's
+        states)."""
+        jam = detector.config
         state = None
         if self.monitor is not None:
             state = STATE_NAMES[int(self.monitor.update(obs).state)]
-        if self._jam.update(obs, f_axial_n, state) and self.jam_backoffs < jam.max_retries:
+        if detector.update(obs, f_axial_n, state) and self.jam_backoffs < jam.max_retries:
             self.jam_backoffs += 1
             self._event(
                 obs.t_s,
                 "jam_backoff",
-                height_m=self._jam.height_m,
+                height_m=detector.height_m,
                 state=state,
                 n=self.jam_backoffs,
                 lift_m=jam.backoff_m,
             )
             self._stage3.back_off(jam.backoff_m)
-            self._jam.reset()
+            detector.reset()
 
     def _in_phat(self, obs: Observation) -> Observation:
         """The observation with the reading in {p̂} (same origin O_p̄, axes turned by θ̂)."""
@@ -650,8 +649,8 @@ class ThreeStageStrategy(Controller):
         t = obs.t_s
         if t - self._t_stage > c.timeout_stage2_s:
             return self._abort(obs, f"stage 2: not done within {c.timeout_stage2_s} s")
-        if self.substate == "estimate":  # spread_estimate: the next chunk, the robot still
-            return self._estimate_chunk(obs)
+        if self.substate == "estimate" and self._pending is not None:
+            return self._estimate_chunk(self._pending, obs)  # spread_estimate: the robot still
         if self.substate == "lift":
             # leave contact, hold still in free space, zero the sensor (its bias has drifted
             # through stage 1), come back down under force control to the same state
@@ -691,12 +690,14 @@ class ThreeStageStrategy(Controller):
                     self._window.append(obs.wrench_pbar.copy())
                     self._betas.append(self._beta(obs))
                 if t - self._t_rock >= c.probe_rock_s:
-                    self._pending = self._estimate_and_plan(obs)
+                    pending = self._estimate_and_plan()
+                    next(pending)  # to its first yield: it waits for this step's observation
+                    self._pending = pending
                     if c.spread_estimate:
                         self.substate = "estimate"
-                        return self._estimate_chunk(obs)
+                        return self._estimate_chunk(pending, obs)
                     while True:  # all chunks in this step
-                        cmd = self._estimate_chunk(obs)
+                        cmd = self._estimate_chunk(pending, obs)
                         if self._pending is None:
                             return cmd
             return PoseIncrement(v * c.dt_s)
@@ -716,27 +717,24 @@ class ThreeStageStrategy(Controller):
             self._event(t, "tare")
         return PoseIncrement(np.zeros(6), tare=c.tare_before_stage3)
 
-    def _estimate_chunk(self, obs: Observation) -> Command:
-        """Run the pending estimate-and-plan's next chunk: hold still after it, or (its last)
-        the command it ends with."""
-        assert self._pending is not None
+    def _estimate_chunk(
+        self, pending: Generator[None, Observation, Command], obs: Observation
+    ) -> Command:
+        """Run the pending estimate-and-plan's next chunk on this step's observation: hold
+        still after it, or (its last) the command it ends with."""
         try:
-            if self._pending_started:
-                self._pending.send(obs)
-            else:  # (a generator's first step takes no value: it runs to its first yield)
-                next(self._pending)
+            pending.send(obs)
         except StopIteration as done:
             self._pending = None
-            self._pending_started = False
             cmd: Command = done.value
             return cmd
-        self._pending_started = True
         return PoseIncrement.zero()
 
-    def _estimate_and_plan(self, obs: Observation) -> Generator[None, Observation, Command]:
+    def _estimate_and_plan(self) -> Generator[None, Observation, Command]:
         """Estimate θ from the window and plan the compensation, in chunks: each ``yield``
-        hands the control step back (``spread_estimate``: the robot holds still until the next
-        step ``send``s its observation); the return value is the step's command."""
+        takes the next control step's observation (``spread_estimate``: the robot holds still
+        in between), the first before any work; the return value is the step's command."""
+        obs = yield
         c = self.config
         lo, hi = (math.radians(v) for v in c.theta_bounds_deg)
         W = np.asarray(self._window)

@@ -139,7 +139,7 @@ def test_the_strategy_backs_off_on_a_jam_at_most_max_retries_times():
     )
     for _ in range(500):
         if not strat._stage3.backing_off:
-            strat._watch_for_jam(obs, 5.0)
+            strat._watch_for_jam(strat._jam, obs, 5.0)
         else:
             strat._stage3.step(obs)
     events = [e for e in strat.events if e["kind"] == "jam_backoff"]

@@ -426,17 +426,10 @@ class InsertionController(Controller):
             self._de = 0.0
         self._z_travel += dz
         self._last_omega = 0.0
-        n = self._n
-        if n < self._log_t.shape[0]:
-            w = obs.wrench_pbar
-            self._log_t[n] = obs.t_s
-            self._log_sp[n] = math.nan
-            self._log_q[n] = math.nan
-            self._log_branch[n] = BRANCH_HOLD
-            self._log_omega[n] = 0.0
-            self._log_w[n] = (float(w[0]), float(w[2]), float(w[4]))
-            self._n = n + 1
-        self._k += 1
+        w = obs.wrench_pbar
+        self._log(
+            obs.t_s, math.nan, math.nan, BRANCH_HOLD, 0.0, float(w[0]), float(w[2]), float(w[4])
+        )
         d = np.zeros(6)
         d[2] = dz
         return PoseIncrement(d)
@@ -583,9 +576,24 @@ class InsertionController(Controller):
         d[3] = da
         d[4] = db
         d[5] = dg
+        self._log(obs.t_s, sp, q, branch, omega, fx, fz, my)
+        return PoseIncrement(d)
+
+    def _log(
+        self,
+        t_s: float,
+        sp: float,
+        q: float,
+        branch: int,
+        omega: float,
+        fx: float,
+        fz: float,
+        my: float,
+    ) -> None:
+        """Count the step and keep it in the log (while it has room)."""
         n = self._n
         if n < self._log_t.shape[0]:
-            self._log_t[n] = obs.t_s
+            self._log_t[n] = t_s
             self._log_sp[n] = sp
             self._log_q[n] = q
             self._log_branch[n] = branch
@@ -596,7 +604,6 @@ class InsertionController(Controller):
             lw[2] = my
             self._n = n + 1
         self._k += 1
-        return PoseIncrement(d)
 
     @property
     def last_omega_y(self) -> float:

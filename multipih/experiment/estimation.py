@@ -152,7 +152,7 @@ _SIM_CACHE: dict[str, Sim] = {}
 
 
 def _sim_for(spec: dict[str, Any]) -> Sim:
-    peg_set = load_set(spec["set"])
+    nominal = peg_set = load_set(spec["set"])
     if spec.get("friction") is not None:
         peg_set = peg_set.replace(friction=float(spec["friction"]))
     peg_set = peg_set.replace(
@@ -177,7 +177,7 @@ def _sim_for(spec: dict[str, Any]) -> Sim:
         # the same cell's part, so the numerics must not change with it (PhysicsOptions.for_set
         # on the drawn diameters would pick stiffer options for every instance under 0.03 mm
         # of clearance — half of Q1's and Q3's ±0.01 mm draws — and move their estimates)
-        nominal_physics = PhysicsOptions.for_set(load_set(spec["set"]))
+        nominal_physics = PhysicsOptions.for_set(nominal)
         sim = Sim(
             peg_set,
             SceneConfig(
