@@ -53,8 +53,12 @@ def _table3_readme_rows(csv_path: Path) -> list[str]:
             parts.append(f"{ours} / {c['paper_successes']}")
         rows.append(f"| SR {s} | " + " | ".join(parts) + " |")
     for key, label in (("atc_s", "ATC"), ("sdtc_s", "SDTC")):
-        ours = [bold(" / ".join(f"{float(cells[s, m][key]):.1f}" for s in sets), m) for m in methods]
-        paper = [" / ".join(f"{float(cells[s, m]['paper_' + key]):.2f}" for s in sets) for m in methods]
+        ours = [
+            bold(" / ".join(f"{float(cells[s, m][key]):.1f}" for s in sets), m) for m in methods
+        ]
+        paper = [
+            " / ".join(f"{float(cells[s, m]['paper_' + key]):.2f}" for s in sets) for m in methods
+        ]
         rows.append(f"| {label} {' / '.join(sets)} [s] | " + " | ".join(ours) + " |")
         rows.append(f"| paper {label} [s] | " + " | ".join(paper) + " |")
     return rows
