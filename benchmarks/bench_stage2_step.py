@@ -1,5 +1,6 @@
 """The slowest control step of the strategy, with stage 2's estimate-and-plan in one step (the
-default) and spread over three (``StrategyConfig.spread_estimate``), in one run.
+default) and spread over seven (``StrategyConfig.spread_estimate``: the estimator in five
+chunks), in one run.
 
     python benchmarks/bench_stage2_step.py [--rounds 3] [--drive ur5e]
 
@@ -67,7 +68,7 @@ def main() -> None:
                 f"round {r + 1}/{args.rounds} {'spread' if spread else 'one step'} done", flush=True
             )
     for spread in (False, True):
-        name = "spread over three steps" if spread else "one step (default)"
+        name = "spread over seven steps" if spread else "one step (default)"
         inserted = int(sum(pooled[spread].pop("_outcome")))
         print(f"\n## {name} ({inserted}/{args.rounds} episodes inserted)")
         print(

@@ -40,7 +40,7 @@ from multipih.estimation import (
     PegHoleGeometry,
     TiltEstimate,
     TiltGrid,
-    estimate_tilt,
+    estimate_tilt_steps,
     root_offset_m,
     tilt_grid,
     wrench_pbar_from_p,
@@ -93,9 +93,11 @@ class StrategyConfig:
         tare_wait_s: hold still this long in free space before zeroing [s].
         tare_before_stage3: zero the sensor again after the compensating moves, in free
             space above the holes, before stage 3.
-        spread_estimate: stage 2's estimate-and-plan over three control steps — the tilt
-            estimate; its event and the compensation's poses; the first move — the robot
-            holding still for two of them, instead of in the one step that ends the rock
+        spread_estimate: stage 2's estimate-and-plan over seven control steps — the tilt
+            estimate's five chunks (:func:`~multipih.estimation.estimate_tilt_steps`: the
+            coarse grid, two refinements, θ̂ and its σ, the contact-cone check); its event
+            and the compensation's poses; the first move — the robot holding still for six of
+            them (12 ms at 500 Hz), instead of in the one step that ends the rock
             (~1.4 ms here, over a 2 ms period's 1 ms budget: docs/performance.md); off by
             default (the results so far were made without it).
         wedge: use the 3-D edge-friction statics (see docs/statics.md).
@@ -300,6 +302,53 @@ def check_fits_part(
         )
 
 
+class JamGuard:
+    """Stage 3's jam detection and its back-off: each period feeds the detector (and the
+    monitor's state, when given) and, when it says jammed, backs the insertion controller off,
+    at most ``detector.config.max_retries`` times until :meth:`reset`.
+
+    Args:
+        detector: the jam rule (:class:`~multipih.monitoring.jam.JamDetector`).
+        monitor: the in-loop contact-state monitor, stepped here (only while not backing off);
+            None: the rule without the monitor's state.
+    """
+
+    def __init__(self, detector: JamDetector, monitor: OnlineMonitor | None = None) -> None:
+        self.detector = detector
+        self.monitor = monitor
+        self.backoffs = 0
+
+    def reset(self) -> None:
+        """A new episode: the window and the back-off count forgotten (not the monitor's: its
+        owner resets it)."""
+        self.detector.reset()
+        self.backoffs = 0
+
+    def watch(
+        self, obs: Observation, f_axial_n: float, insertion: InsertionController
+    ) -> dict[str, Any] | None:
+        """One period before ``insertion.step``: the back-off's event fields when it backs
+        off now, else None (also while a back-off is under way)."""
+        if insertion.backing_off:
+            return None
+        jam = self.detector.config
+        state = None
+        if self.monitor is not None:
+            state = STATE_NAMES[int(self.monitor.update(obs).state)]
+        if not self.detector.update(obs, f_axial_n, state) or self.backoffs >= jam.max_retries:
+            return None
+        self.backoffs += 1
+        event = {
+            "height_m": self.detector.height_m,
+            "state": state,
+            "n": self.backoffs,
+            "lift_m": jam.backoff_m,
+        }
+        insertion.back_off(jam.backoff_m)
+        self.detector.reset()
+        return event
+
+
 class ThreeStageStrategy(Controller):
     """Runs the three stages on measurements only.
 
@@ -380,11 +429,13 @@ class ThreeStageStrategy(Controller):
             else None
         )
         self._jam = (
-            JamDetector(c.jam, self.info.T_world_h, c.dt_s, self.peg_set.peg_length_m)
+            JamGuard(
+                JamDetector(c.jam, self.info.T_world_h, c.dt_s, self.peg_set.peg_length_m),
+                self.monitor,
+            )
             if c.jam is not None
             else None
         )
-        self.jam_backoffs = 0
         if self.monitor is not None:
             self.monitor.reset()
         self.inserted = False
@@ -560,8 +611,10 @@ class ThreeStageStrategy(Controller):
                 self.stage = Stage.DONE
                 self.substate = "inserted"
                 return PoseIncrement.zero()
-            if self._jam is not None and not self._stage3.backing_off:
-                self._watch_for_jam(self._jam, obs, float(obs_phat.wrench_pbar[2]))
+            if self._jam is not None:
+                event = self._jam.watch(obs, float(obs_phat.wrench_pbar[2]), self._stage3)
+                if event is not None:
+                    self._event(t, "jam_backoff", **event)
             return self._from_phat(self._stage3.step(obs_phat))
         if self.stage is Stage.RETRACT:
             cmd = self._next_move(obs)
@@ -571,26 +624,10 @@ class ThreeStageStrategy(Controller):
             return cmd
         return PoseIncrement.zero()
 
-    def _watch_for_jam(self, detector: JamDetector, obs: Observation, f_axial_n: float) -> None:
-        """Jam detection (``config.jam``, its ``detector``): back off when the plate presses
-        without going down, short of the bottom (and, with a monitor, in one of the jam's
-        states)."""
-        jam = detector.config
-        state = None
-        if self.monitor is not None:
-            state = STATE_NAMES[int(self.monitor.update(obs).state)]
-        if detector.update(obs, f_axial_n, state) and self.jam_backoffs < jam.max_retries:
-            self.jam_backoffs += 1
-            self._event(
-                obs.t_s,
-                "jam_backoff",
-                height_m=detector.height_m,
-                state=state,
-                n=self.jam_backoffs,
-                lift_m=jam.backoff_m,
-            )
-            self._stage3.back_off(jam.backoff_m)
-            detector.reset()
+    @property
+    def jam_backoffs(self) -> int:
+        """Stage 3's jam back-offs this episode (0 without ``config.jam``)."""
+        return 0 if self._jam is None else self._jam.backoffs
 
     def _in_phat(self, obs: Observation) -> Observation:
         """The observation with the reading in {p̂} (same origin O_p̄, axes turned by θ̂)."""
@@ -743,19 +780,25 @@ class ThreeStageStrategy(Controller):
         f_h = wrench_pbar_from_p(W[:, 0], W[:, 2], beta)
         W_h = W.copy()
         W_h[:, 0], W_h[:, 2] = f_h[:, 0], f_h[:, 1]
-        try:
-            est = estimate_tilt(
-                W_h,
-                c.mu,
-                self.geometry,
-                theta_bounds_rad=(lo, hi),
-                sense=1 if c.probe_rock_rate_rad_s >= 0 else -1,
-                wedge=c.wedge,
-                fit_moment_bias=c.fit_moment_bias,
-                grid=self._tilt_grid(),
-            )
-        except EstimationError as exc:
-            return self._retry_or_abort(obs, f"stage 2: estimation refused its window: {exc}")
+        tilt = estimate_tilt_steps(
+            W_h,
+            c.mu,
+            self.geometry,
+            theta_bounds_rad=(lo, hi),
+            sense=1 if c.probe_rock_rate_rad_s >= 0 else -1,
+            wedge=c.wedge,
+            fit_moment_bias=c.fit_moment_bias,
+            grid=self._tilt_grid(),
+        )
+        while True:  # the estimator's chunks, one per step (a few hundred µs each)
+            try:
+                next(tilt)
+            except StopIteration as done:
+                est: TiltEstimate = done.value
+                break
+            except EstimationError as exc:
+                return self._retry_or_abort(obs, f"stage 2: estimation refused its window: {exc}")
+            obs = yield
         obs = yield
         self.estimate = est
         theta_grasp = est.theta_rad - float(beta.mean())

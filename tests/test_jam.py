@@ -16,7 +16,7 @@ from multipih.model import SceneConfig
 from multipih.model.scene import scene_info
 from multipih.monitoring.jam import JamConfig, JamDetector
 from multipih.sim.types import Observation
-from multipih.strategy import StrategyConfig, ThreeStageStrategy
+from multipih.strategy import JamGuard, StrategyConfig, ThreeStageStrategy
 
 
 def _obs(height_m: float, fz: float = 5.0, t: float = 0.0) -> Observation:
@@ -119,13 +119,15 @@ def test_back_off_lifts_then_comes_down_guarded():
         ctrl.back_off(0.0)
 
 
-def test_the_strategy_backs_off_on_a_jam_at_most_max_retries_times():
+def test_the_guard_backs_off_on_a_jam_at_most_max_retries_times():
     ps = load_set("Q1")
     jam = JamConfig(window_s=0.1, max_retries=2, backoff_m=2e-4)
     cfg = StrategyConfig(jam=jam)
     cfg = replace(cfg, stage3=replace(cfg.stage3, method="A"))  # no regressor needed
     strat = ThreeStageStrategy(cfg, ps, scene_info(ps, SceneConfig(drive="wrist")))
     strat.reset()
+    guard = strat._jam
+    assert isinstance(guard, JamGuard) and guard.monitor is None and guard.detector.config == jam
     T_h = strat.info.T_world_h
     T = T_h.copy()
     T[:3, 3] = T_h[:3, 3] + T_h[:3, 2] * 0.004  # O_p̄ 4 mm above the face: short of the bottom
@@ -137,15 +139,23 @@ def test_the_strategy_backs_off_on_a_jam_at_most_max_retries_times():
         q=np.zeros(6),
         qd=np.zeros(6),
     )
+    insertion = strat._stage3
+    events, during = [], []
     for _ in range(500):
-        if not strat._stage3.backing_off:
-            strat._watch_for_jam(strat._jam, obs, 5.0)
-        else:
-            strat._stage3.step(obs)
-    events = [e for e in strat.events if e["kind"] == "jam_backoff"]
-    assert strat.jam_backoffs == 2 and len(events) == 2
+        backing = insertion.backing_off
+        event = guard.watch(obs, 5.0, insertion)
+        if backing:
+            during.append(event)
+            insertion.step(obs)
+        elif event is not None:
+            events.append(event)
+    assert strat.jam_backoffs == guard.backoffs == 2 and len(events) == 2
+    assert during and all(e is None for e in during)  # nothing watched while backing off
     assert events[0]["lift_m"] == pytest.approx(2e-4) and events[0]["state"] is None
+    assert [e["n"] for e in events] == [1, 2]
     assert math.isclose(events[0]["height_m"], 0.004, abs_tol=1e-12)
+    guard.reset()
+    assert guard.backoffs == 0
 
 
 def test_jam_detection_is_off_by_default():

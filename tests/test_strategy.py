@@ -68,11 +68,12 @@ def test_a_refused_estimate_retries_stage1_once_then_aborts(monkeypatch) -> None
 
     calls = []
 
-    def refuse(*args, **kwargs):
+    def refuse(*args, **kwargs):  # the estimator's chunks, refusing in the first
         calls.append(1)
         raise EstimationError("test: refused")
+        yield
 
-    monkeypatch.setattr(strategy_mod, "estimate_tilt", refuse)
+    monkeypatch.setattr(strategy_mod, "estimate_tilt_steps", refuse)
     peg_set = load_set("Q1")
     sim = Sim(peg_set, SceneConfig(drive="wrist"), SimConfig(time_limit_s=80.0), SensorConfig())
     dev = draw_deviation(peg_set, np.random.default_rng(5))
@@ -169,9 +170,10 @@ def test_stage1_limit_makes_room_for_the_search_the_belief_plans() -> None:
 
 
 def test_a_spread_estimate_gives_the_same_estimate_a_few_held_steps_later() -> None:
-    """``spread_estimate``: the estimate-and-plan over three control steps, the robot holding
-    still for two, gives the one-step estimate exactly (the same window), and the compensation
-    starts two steps later from the same pose."""
+    """``spread_estimate``: the estimate-and-plan over seven control steps (the estimator's
+    five chunks, the plan, the first move), the robot holding still for six, gives the
+    one-step estimate exactly (the same window), and the compensation starts six steps later
+    from the same pose."""
     from dataclasses import replace
 
     from multipih.experiment.pipeline import PIPELINE_SIM, make_strategy
@@ -188,14 +190,21 @@ def test_a_spread_estimate_gives_the_same_estimate_a_few_held_steps_later() -> N
         obs = sim.reset(seed=0, deviation=scn.truth)
         st.reset(obs)
         cmds = []
+        held = 0  # steps from the rock's end to the first compensation target
         while not sim.done and (st.estimate is None or len(cmds) < 6):
+            rocking = st.substate == "rock"
             cmd = st.step(obs)
+            if (st.substate == "estimate" or (rocking and st.substate == "compensate")) and (
+                not cmds
+            ):
+                held += isinstance(cmd, PoseIncrement)
             if st.estimate is not None:
                 cmds.append(cmd)
             obs = sim.step(cmd)
         assert st.estimate is not None, sim.outcome
-        runs[spread] = (st.estimate, cmds, st.substate)
-    (est1, cmds1, _), (est4, cmds4, _) = runs[False], runs[True]
+        runs[spread] = (st.estimate, cmds, held)
+    (est1, cmds1, held1), (est4, cmds4, held4) = runs[False], runs[True]
+    assert (held1, held4) == (0, 6)
     assert est4.theta_rad == est1.theta_rad and est4.theta_std_rad == est1.theta_std_rad
     # one step: the first compensation target at once; spread: the estimate in the rock's
     # last step (held), its plan in the next (held: the first recorded here), then the target

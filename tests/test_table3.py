@@ -137,3 +137,61 @@ def test_a_tip_that_dips_into_its_chamfer_is_not_taken_for_fallen_in():
     assert contact_window_m(ps, spec["clear_tilt_rad"]) == pytest.approx(0.0105 + dip, abs=1e-4)
     row = table3.trial(spec)
     assert row["outcome"] == "success", row
+
+
+def test_jam_detection_is_a_setting_and_a_count_only_when_asked(tmp_path):
+    model = _model(tmp_path)
+    plain = table3.trial_specs("Q2", ["A"], 1, model, [0], _args())[0]
+    jam = table3.trial_specs("Q2", ["A"], 1, model, [0], _args(jam=True))[0]
+    assert "jam" not in plain and jam == {**plain, "jam": True}
+    assert "jam_backoffs" not in table3.trial(plain)
+    assert table3.trial(jam)["jam_backoffs"] == 0  # 0.3 s: no window of a jam yet
+    ap = argparse.ArgumentParser()
+    table3.add_arguments(ap)
+    assert ap.parse_args(["--out", "x", "--jam"]).jam is True
+    assert ap.parse_args(["--out", "x"]).jam is False
+    rows = table3.summarise(
+        [
+            {"set": "Q2", "method": "C", "success": True, "t_s": 5.0, "outcome": "success"},
+            {"set": "Q2", "method": "C", "success": False, "t_s": 30.0, "outcome": "timeout"},
+        ]
+    )
+    assert "jam_backoffs" not in rows[0]
+    rows = table3.summarise(
+        [
+            {
+                "set": "Q2",
+                "method": "C",
+                "success": True,
+                "t_s": 25.0,
+                "outcome": "success",
+                "jam_backoffs": 1,
+            },
+            {
+                "set": "Q2",
+                "method": "C",
+                "success": False,
+                "t_s": 30.0,
+                "outcome": "timeout",
+                "jam_backoffs": 2,
+            },
+            {
+                "set": "Q2",
+                "method": "C",
+                "success": True,
+                "t_s": 9.0,
+                "outcome": "success",
+                "jam_backoffs": 0,
+            },
+        ]
+    )
+    assert (rows[0]["jam_backoffs"], rows[0]["jam_trials"], rows[0]["jam_trials_inserted"]) == (
+        3,
+        2,
+        1,
+    )
+    meta = dict(
+        drive="wrist", tilt_max_deg=10.0, offset_max_mm=0.5, time_limit_s=30.0, chamfer_mm=0.5
+    )
+    table3._write_tables(tmp_path, rows, meta)
+    assert "Jam detection (`--jam`)" in (tmp_path / "table3.md").read_text()

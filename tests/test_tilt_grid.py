@@ -1,4 +1,5 @@
-"""A precomputed tilt grid (``tilt_grid``) changes nothing in ``estimate_tilt`` but its cost."""
+"""A precomputed tilt grid (``tilt_grid``) and the estimate in chunks (``estimate_tilt_steps``)
+change nothing in ``estimate_tilt`` but its cost and how it is spread over time."""
 
 from __future__ import annotations
 
@@ -7,7 +8,7 @@ import dataclasses
 import numpy as np
 import pytest
 
-from multipih.estimation import PegHoleGeometry, estimate_tilt, tilt_grid
+from multipih.estimation import PegHoleGeometry, estimate_tilt, estimate_tilt_steps, tilt_grid
 from multipih.estimation.statics import _kernel, predict_moment_y_pbar
 from multipih.exceptions import EstimationError
 
@@ -61,3 +62,31 @@ def test_a_grid_for_other_settings_is_refused_with_both_named() -> None:
         estimate_tilt(w, 0.3, GEOMETRY, theta_bounds_rad=BOUNDS, grid=grid)
     with pytest.raises(EstimationError, match="sense -1"):
         estimate_tilt(w, 0.4, GEOMETRY, theta_bounds_rad=BOUNDS, sense=-1, grid=grid)
+
+
+@pytest.mark.parametrize("use_grid", [False, True])
+def test_the_estimate_in_chunks_is_five_chunks_and_the_same_estimate(use_grid: bool) -> None:
+    rng = np.random.default_rng(3)
+    grid = tilt_grid(0.4, GEOMETRY, theta_bounds_rad=BOUNDS) if use_grid else None
+    for theta in (0.4, 0.7, 1.0):
+        w = _window(rng, theta, 1, True)
+        steps = estimate_tilt_steps(w, 0.4, GEOMETRY, theta_bounds_rad=BOUNDS, grid=grid)
+        chunks = 0
+        while True:
+            chunks += 1
+            try:
+                next(steps)
+            except StopIteration as done:
+                chunked = done.value
+                break
+        whole = estimate_tilt(w, 0.4, GEOMETRY, theta_bounds_rad=BOUNDS, grid=grid)
+        assert chunks == 5
+        assert dataclasses.asdict(chunked) == dataclasses.asdict(whole)
+        assert abs(chunked.theta_rad - theta) < np.radians(1.0)  # an estimate, not noise
+
+
+def test_the_estimate_in_chunks_raises_the_arguments_error_in_its_first_chunk() -> None:
+    w = _window(np.random.default_rng(4), 0.5, 1, True)
+    steps = estimate_tilt_steps(w, -0.1, GEOMETRY, theta_bounds_rad=BOUNDS)  # no work yet
+    with pytest.raises(EstimationError, match="mu: expected a friction coefficient"):
+        next(steps)

@@ -23,7 +23,13 @@ from multipih.estimation.statics import (
     wrench_p_from_pbar,
     wrench_pbar_from_p,
 )
-from multipih.estimation.tilt import TiltEstimate, TiltGrid, estimate_tilt, tilt_grid
+from multipih.estimation.tilt import (
+    TiltEstimate,
+    TiltGrid,
+    estimate_tilt,
+    estimate_tilt_steps,
+    tilt_grid,
+)
 
 __all__ = [
     "CalibrationSamples",
@@ -36,6 +42,7 @@ __all__ = [
     "contact_geometry",
     "estimate_friction",
     "estimate_tilt",
+    "estimate_tilt_steps",
     "moment_coefficients_p",
     "moment_coefficients_pbar",
     "moment_small_angle_p",

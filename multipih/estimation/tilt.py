@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from collections.abc import Generator
 from dataclasses import dataclass
 from typing import Any
 
@@ -19,7 +20,7 @@ from multipih.estimation._common import (
 from multipih.estimation.statics import PegHoleGeometry, _kernel, root_offset_m
 from multipih.exceptions import EstimationError
 
-__all__ = ["TiltEstimate", "TiltGrid", "estimate_tilt", "tilt_grid"]
+__all__ = ["TiltEstimate", "TiltGrid", "estimate_tilt", "estimate_tilt_steps", "tilt_grid"]
 
 MIN_TILT_SAMPLES = 5
 _N_COARSE = 97
@@ -191,6 +192,51 @@ def estimate_tilt(
         EstimationError: wrong shape, too few samples, NaN/inf, not in contact, bad bounds, a
             ``grid`` computed for other settings.
     """
+    steps = estimate_tilt_steps(
+        wrench_window_pbar,
+        mu,
+        geometry,
+        theta_bounds_rad=theta_bounds_rad,
+        loss=loss,
+        sense=sense,
+        wedge=wedge,
+        fit_moment_bias=fit_moment_bias,
+        min_force_N=min_force_N,
+        f_scale_nm=f_scale_nm,
+        moment_bias_std_nm=moment_bias_std_nm,
+        diameter_tolerance_m=diameter_tolerance_m,
+        grid=grid,
+    )
+    while True:
+        try:
+            next(steps)
+        except StopIteration as done:
+            est: TiltEstimate = done.value
+            return est
+
+
+def estimate_tilt_steps(
+    wrench_window_pbar: Any,
+    mu: float,
+    geometry: PegHoleGeometry,
+    *,
+    theta_bounds_rad: tuple[float, float] | None = None,
+    loss: Loss = "l1",
+    sense: int = 1,
+    wedge: bool = True,
+    fit_moment_bias: bool = False,
+    min_force_N: float = 0.5,
+    f_scale_nm: float = 0.005,
+    moment_bias_std_nm: float = 0.0,
+    diameter_tolerance_m: float = 0.0,
+    grid: TiltGrid | None = None,
+) -> Generator[None, None, TiltEstimate]:
+    """:func:`estimate_tilt` in chunks of a few hundred µs, for a control loop that must not
+    spend a whole estimate in one period: each ``next()`` runs one chunk (the checks and the
+    coarse grid, each refinement level, θ̂ and its σ, the contact-cone check), the estimate is
+    the ``StopIteration`` value; the same numbers as :func:`estimate_tilt`, which runs it through.
+    The arguments' errors are raised by the first ``next()``.
+    """
     check_loss(loss)
     if not (math.isfinite(moment_bias_std_nm) and moment_bias_std_nm >= 0.0):
         raise EstimationError(
@@ -254,6 +300,7 @@ def estimate_tilt(
     costs = loss_values(r_coarse, loss, f_scale_nm)
     k = int(np.argmin(costs))
     alternatives = _alternatives(coarse, loss_values(r_coarse, "l2", f_scale_nm), k, n)
+    yield
     t_grid, c_grid = coarse, costs
     path: list[int] = [k]  # the indices chosen so far, coarse first
     for level in range(_N_LEVELS):
@@ -271,6 +318,7 @@ def estimate_tilt(
         c_grid = loss_values(r_fine, loss, f_scale_nm)
         k = int(np.argmin(c_grid))
         path.append(k)
+        yield
     theta_hat = float(t_grid[k])
     if 0 < k < t_grid.size - 1:
         c0, c1, c2 = c_grid[k - 1], c_grid[k], c_grid[k + 1]
@@ -304,6 +352,7 @@ def estimate_tilt(
     if moment_bias_std_nm > 0.0 and not fit_moment_bias:
         std_bias = moment_bias_std_nm / slope if slope > 0.0 else math.inf
         std = math.hypot(std, std_bias)
+    yield
     if diameter_tolerance_m > 0.0:
         std = math.hypot(
             std,

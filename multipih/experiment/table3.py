@@ -76,7 +76,9 @@ from multipih.learning import (
 )
 from multipih.learning.cache import FitCache, default_cache_dir
 from multipih.model import SceneConfig
+from multipih.monitoring.jam import JamConfig, JamDetector
 from multipih.sim import SensorConfig, Sim, SimConfig
+from multipih.strategy import JamGuard
 
 __all__ = [
     "PAPER",
@@ -178,6 +180,13 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         type=float,
         default=0.5,
         help="hole-entry chamfer replacing the spec's 0 [mm]; the demos must match (default 0.5)",
+    )
+    parser.add_argument(
+        "--jam",
+        action="store_true",
+        help="jam detection: back off when the plate presses without going down, short of the "
+        "bottom (the strategy's JamConfig() rule without a monitor; multipih.monitoring.jam) "
+        "(default: off)",
     )
     parser.add_argument(
         "--fit-cache",
@@ -465,15 +474,22 @@ def trial(spec: dict[str, Any]) -> dict[str, Any]:
     ctrl.reset(obs)
     # the controller's own completion rule ends the trial; the truth scores the claim
     done = CompletionDetector(CompletionConfig(), sim.info.T_world_h, sim.dt_s)
+    guard = (
+        JamGuard(JamDetector(JamConfig(), sim.info.T_world_h, sim.dt_s, ps.peg_length_m))
+        if spec.get("jam")
+        else None
+    )
     while not sim.done:
         if done.update(obs, float(obs.wrench_pbar[2])):
             sim.declare_inserted("declared inserted (completion rule)")
             break
+        if guard is not None:
+            guard.watch(obs, float(obs.wrench_pbar[2]), ctrl)
         obs = sim.step(ctrl.step(obs))
     out = sim.outcome
     log = ctrl.log
     gt = sim.ground_truth()
-    return {
+    row = {
         "set": spec["set"],
         "method": spec["method"],
         "trial": spec["trial"],
@@ -491,6 +507,9 @@ def trial(spec: dict[str, Any]) -> dict[str, Any]:
         "sp_mean": _finite_mean(log.s_p),
         "steps": log.n_steps,
     }
+    if guard is not None:
+        row["jam_backoffs"] = guard.backoffs
+    return row
 
 
 def _finite_mean(a: np.ndarray) -> float:
@@ -529,6 +548,7 @@ def trial_specs(
                     "time_limit_s": float(args.time_limit),
                     "chamfer_mm": args.chamfer_mm,
                     "n_segments": args.segments,
+                    **({"jam": True} if getattr(args, "jam", False) else {}),
                 }
             )
     return specs
@@ -568,6 +588,11 @@ def summarise(results: list[dict[str, Any]]) -> list[dict[str, Any]]:
                 "frac_gmr_mean": float(np.mean([r.get("frac_gmr", np.nan) for r in rs])),
             }
         )
+        if any("jam_backoffs" in r for r in rs):  # --jam: back-offs, the trials with one
+            backed = [r for r in rs if int(r.get("jam_backoffs", 0)) > 0]
+            rows[-1]["jam_backoffs"] = sum(int(r.get("jam_backoffs", 0)) for r in rs)
+            rows[-1]["jam_trials"] = len(backed)
+            rows[-1]["jam_trials_inserted"] = sum(1 for r in backed if r.get("success"))
     return rows
 
 
@@ -638,6 +663,18 @@ def _write_tables(out: Path, rows: list[dict[str, Any]], meta: dict[str, Any]) -
         + "; ".join(f"{r['set']}-{r['method']}: {r['outcomes']}" for r in rows)
     )
     lines.append("")
+    jam = [r for r in rows if "jam_backoffs" in r]
+    if jam:
+        lines.append(
+            "Jam detection (`--jam`): back-offs, the trials with one, and of those the trials "
+            "inserted: "
+            + "; ".join(
+                f"{r['set']}-{r['method']}: {r['jam_backoffs']}, {r['jam_trials']}, "
+                f"{r['jam_trials_inserted']}"
+                for r in jam
+            )
+        )
+        lines.append("")
     (out / "table3.md").write_text("\n".join(lines), encoding="utf-8")
 
 
@@ -705,7 +742,9 @@ def run(args: argparse.Namespace) -> int:
         # where the fits are cached does not change them
         settings={
             "experiment": "table3",
-            **settings_from_args(args, exclude=("fit_cache", "no_fit_cache")),
+            # without --jam the settings are those of a run before the option existed
+            **settings_from_args(args, exclude=("fit_cache", "no_fit_cache", "jam")),
+            **({"jam": dataclasses.asdict(JamConfig())} if getattr(args, "jam", False) else {}),
         },
         force_new=getattr(args, "force_new", False),
     )
