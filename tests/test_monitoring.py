@@ -219,3 +219,33 @@ def test_stacked_scoring_equals_one_mixture_at_a_time(variant: str) -> None:
     np.testing.assert_allclose(
         mon.log_likelihood(X[:50]), mon.log_likelihood_reference(X[:50]), rtol=1e-9, atol=1e-8
     )
+
+
+@pytest.mark.parametrize("variant", ["joint", "per_signal"])
+def test_a_monitor_of_a_signal_subset_reads_only_those_columns(variant, tmp_path) -> None:
+    from multipih.monitoring import HOLE_INVARIANT_SIGNALS, SIGNALS, OnlineMonitor
+
+    X, y = _blobs(200)
+    cols = [SIGNALS.index(s) for s in HOLE_INVARIANT_SIGNALS]
+    assert [SIGNALS[c] for c in cols] == list(HOLE_INVARIANT_SIGNALS)
+    assert {"x_mm", "y_mm", "r_z_deg"}.isdisjoint(HOLE_INVARIANT_SIGNALS)
+    sub = GMMMonitor(variant, k_range=range(1, 3), signals=HOLE_INVARIANT_SIGNALS).fit(X, y)
+    alone = GMMMonitor(variant, k_range=range(1, 3)).fit(X[:, cols], y)
+    assert sub.n_inputs == N_SIGNALS and alone.n_inputs == len(cols)
+    np.testing.assert_array_equal(sub.log_likelihood(X[:40]), alone.log_likelihood(X[:40, cols]))
+    shuffled = X.copy()  # what it does not read does not matter
+    others = [i for i in range(N_SIGNALS) if i not in cols]
+    shuffled[:, others] = np.random.default_rng(5).normal(size=(X.shape[0], len(others))) * 1e3
+    np.testing.assert_array_equal(sub.predict(shuffled), sub.predict(X))
+    back = GMMMonitor.load(sub.save(tmp_path / "sub.npz"))
+    assert back.signals == HOLE_INVARIANT_SIGNALS
+    np.testing.assert_array_equal(back.log_likelihood(X[:40]), sub.log_likelihood(X[:40]))
+    OnlineMonitor(back, np.eye(4))  # takes the twelve signals of a step
+    with pytest.raises(ConfigError, match=r"X: expected shape \(N, 12\), got \(200, 9\)"):
+        sub.fit(X[:200, cols], y[:200])
+    with pytest.raises(ConfigError, match="model: expected a monitor of the 12 signals"):
+        OnlineMonitor(alone, np.eye(4))
+    with pytest.raises(ConfigError, match=r"signals: expected distinct names .*'z'"):
+        GMMMonitor(signals=("f_x_n", "z"))
+    with pytest.raises(ConfigError, match="signals: expected distinct names"):
+        GMMMonitor(signals=("f_x_n", "f_x_n"))

@@ -143,8 +143,11 @@ def test_the_experiment_scores_every_monitor_on_held_out_episodes(tmp_path) -> N
     assert on["steps"] == 600 * len(r["test_episodes"]) and on["dt_s"] == 0.01
     assert on["raw"]["agreement"] > 0.9 and on["filtered"]["agreement"] > 0.9
     assert set(on["filtered"]["per_state"]) == {"free", "constrained", "aligned"}
-    saved = GMMMonitor.load(tmp_path / "m.npz")
+    assert on["monitor"] == "gmm_joint_hole"
+    assert set(r["online_by_method"]) == {"gmm_joint_hole", "gmm_joint"}
+    saved = GMMMonitor.load(tmp_path / "m.npz")  # the in-loop one: without x, y, r_z
     assert list(saved.states_) == [0, 2, 4]
+    assert saved.signals is not None and "x_mm" not in saved.signals
     assert set(r["methods"]) == set(METHODS)
     assert r["methods"]["gmm_joint"]["csr_episode"] > 0.9
     assert sum(map(sum, r["methods"]["gmm_joint"]["confusion"])) == 150  # 50 per state

@@ -45,6 +45,7 @@ from multipih.experiment.runner import (
     run_trials,
 )
 from multipih.monitoring import (
+    HOLE_INVARIANT_SIGNALS,
     N_SIGNALS,
     STATE_NAMES,
     BoostingClassifier,
@@ -69,14 +70,26 @@ PAPER = {
     "SGB": ("67.5 / 68.7", "77.2"),
     "CFC": ("30.8 / 32.5", "0.001"),
 }
-METHODS = ("gmm_joint", "gmm_per_signal", "fuzzy", "sgb")
+METHODS = ("gmm_joint_hole", "gmm_joint", "gmm_per_signal", "fuzzy", "sgb")
 LABELS = {
-    "gmm_joint": "EM-GMM, joint full covariance (ours)",
+    "gmm_joint_hole": "EM-GMM, joint, without the hole-pose signals x, y, r_z (ours)",
+    "gmm_joint": "EM-GMM, joint full covariance, all twelve signals (ours)",
     "gmm_per_signal": "EM-GMM, per signal, 3 components (seed 000)",
     "fuzzy": "conventional fuzzy classifier (CFC)",
     "sgb": "stochastic gradient boosting (SGB)",
 }
-PAPER_ROW = {"gmm_joint": "EM-GMM", "gmm_per_signal": "EM-GMM", "fuzzy": "CFC", "sgb": "SGB"}
+PAPER_ROW = {
+    "gmm_joint_hole": "EM-GMM",
+    "gmm_joint": "EM-GMM",
+    "gmm_per_signal": "EM-GMM",
+    "fuzzy": "CFC",
+    "sgb": "SGB",
+}
+#: the monitor run in the loop and saved (``monitor_<set>.npz``): chosen for its signals (they
+#: do not carry the episode's hole-pose error, ``HOLE_INVARIANT_SIGNALS``), not by its score;
+#: both joint variants are also scored in the loop
+IN_LOOP = "gmm_joint_hole"
+ONLINE_SCORED = ("gmm_joint_hole", "gmm_joint")
 _STAGES = {"stage1": 0, "stage2": 1, "stage3": 2}
 OUTPUTS = (
     "results.jsonl",
@@ -265,6 +278,8 @@ class InLoopScore:
 
 
 def _make(method: str, seed: int) -> Any:
+    if method == "gmm_joint_hole":
+        return GMMMonitor("joint", k_range=range(1, 7), seed=seed, signals=HOLE_INVARIANT_SIGNALS)
     if method == "gmm_joint":
         return GMMMonitor("joint", k_range=range(1, 7), seed=seed)
     if method == "gmm_per_signal":
@@ -381,10 +396,13 @@ def evaluate_set(
             "predict_us": _per_step_us(model, X_te),
             "confusion": conf.tolist(),
         }
-        if m == "gmm_joint":
-            out["online"] = evaluate_online(model, [episodes[i] for i in te_idx], 0.002 * every)
-            if save_monitor is not None:
-                model.save(save_monitor)
+        if m in ONLINE_SCORED:
+            online = evaluate_online(model, [episodes[i] for i in te_idx], 0.002 * every)
+            out.setdefault("online_by_method", {})[m] = online
+            if m == IN_LOOP:
+                out["online"] = {**online, "monitor": m}
+                if save_monitor is not None:
+                    model.save(save_monitor)
     return out
 
 
@@ -506,22 +524,29 @@ def write_tables(out: Path, summary: dict[str, Any]) -> None:
                 f"{paper}: {pc} / {pt} |"
             )
             rows.append({"set": s, "method": m, **{k: v for k, v in r.items() if k != "confusion"}})
-    on = [(s, e["online"]) for s, e in summary.items() if not s.startswith("_") and "online" in e]
+    on = [
+        (s, m, o)
+        for s, e in summary.items()
+        if not s.startswith("_")
+        for m, o in (e.get("online_by_method") or {"gmm_joint": e.get("online")}).items()
+        if o
+    ]
     if on:
         lines += [
             "",
-            "The joint EM-GMM as the in-loop monitor (`multipih.monitoring.online`), over every "
+            "The joint EM-GMMs as the in-loop monitor (`multipih.monitoring.online`), over every "
             "recorded step of the whole held-out episodes (no per-state sampling: the states in "
-            "the proportions an episode has them):",
+            f"the proportions an episode has them); `{IN_LOOP}` is the one saved and run in the "
+            "loop:",
             "",
-            "| set | steps | per-sample | forward filter | worst state, filtered |",
-            "|---|---|---|---|---|",
+            "| set | monitor | steps | per-sample | forward filter | worst state, filtered |",
+            "|---|---|---|---|---|---|",
         ]
-        for s, o in on:
+        for s, m, o in on:
             f = o["filtered"]
             worst = min(f["per_state"].items(), key=lambda kv: kv[1]) if f["per_state"] else None
             lines.append(
-                f"| {s} | {o['steps']} at {1e3 * o['dt_s']:.0f} ms | "
+                f"| {s} | {m} | {o['steps']} at {1e3 * o['dt_s']:.0f} ms | "
                 f"{100 * o['raw']['agreement']:.1f} % | {100 * f['agreement']:.1f} % "
                 f"(dwell {f['dwell_s']} s) | "
                 + (f"{worst[0]} {100 * worst[1]:.1f} % |" if worst else "— |")
@@ -676,11 +701,12 @@ def run(args: argparse.Namespace) -> int:
         summary[s]["hmm"] = evaluate_hmm(
             eps, test_fraction=args.test_fraction, seed=args.seed, seq_len=args.hmm_seq
         )
-        conf = np.asarray(summary[s]["methods"]["gmm_joint"]["confusion"])
+        conf = np.asarray(summary[s]["methods"][IN_LOOP]["confusion"])
         _confusion_png(
             out / f"confusion_{s}.png",
             conf,
-            f"{s}: joint EM-GMM on {len(summary[s]['test_episodes'])} held-out episodes",
+            f"{s}: joint EM-GMM without x, y, r_z on {len(summary[s]['test_episodes'])} "
+            "held-out episodes",
         )
     summary["_run"] = {
         "revision": git_revision(),

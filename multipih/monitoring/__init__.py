@@ -1,7 +1,13 @@
 """Contact-state monitoring from the wrist wrench: true labels from the simulator, seed 000's
 EM-GMM monitor and its baselines (issue: contact-state monitoring)."""
 
-from multipih.monitoring.features import N_SIGNALS, SIGNALS, check_signals, signals
+from multipih.monitoring.features import (
+    HOLE_INVARIANT_SIGNALS,
+    N_SIGNALS,
+    SIGNALS,
+    check_signals,
+    signals,
+)
 from multipih.monitoring.gmm import BoostingClassifier, FuzzyClassifier, GMMMonitor
 from multipih.monitoring.labels import (
     STATE_NAMES,
@@ -14,6 +20,7 @@ from multipih.monitoring.labels import (
 from multipih.monitoring.online import MonitorReading, OnlineMonitor, OnlineMonitorConfig
 
 __all__ = [
+    "HOLE_INVARIANT_SIGNALS",
     "N_SIGNALS",
     "SIGNALS",
     "STATE_NAMES",

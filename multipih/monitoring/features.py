@@ -32,6 +32,26 @@ SIGNALS = (
 )
 N_SIGNALS = len(SIGNALS)
 
+#: the signals the cell's hole-pose uncertainty does not shift: the wrench, the height along the
+#: hole axis and the two tilts. The pose's x, y and r_z are measured in the *nominal* hole
+#: frame, and the true hole lies ±2 mm and ±3° about it (the honest protocol, seed 004's
+#: production line more): in those three the episode's drawn hole pose is as large as the
+#: plate's motion within a contact state, so a monitor fitted on some episodes learns their
+#: hole poses. The plate sits on the table: its height is not drawn. (The tilts carry the
+#: grasp's error, ±10° about θ₀ in r_y, against the ~40° the plate turns between the
+#: constrained state and the insertion: kept.)
+HOLE_INVARIANT_SIGNALS = (
+    "f_x_n",
+    "f_y_n",
+    "f_z_n",
+    "m_x_nm",
+    "m_y_nm",
+    "m_z_nm",
+    "z_mm",
+    "r_x_deg",
+    "r_y_deg",
+)
+
 
 def signals(obs: Observation, T_world_h: np.ndarray) -> np.ndarray:
     """The twelve signals of one step (see the module docstring); ``T_world_h`` is the

@@ -13,6 +13,11 @@ arms; the pose and the wrench move together).
 Both standardise each signal by the training data's mean and standard deviation first (one scale
 per signal; the covariances' regularisation then means the same in every unit).
 
+**A subset of the signals** (``signals=``, names of
+:data:`~multipih.monitoring.features.SIGNALS`): the monitor still takes the twelve signals and
+reads only those; e.g. :data:`~multipih.monitoring.features.HOLE_INVARIANT_SIGNALS`, without the
+pose components that the cell's hole-pose uncertainty shifts from one episode to the next.
+
 **Baselines** (seed 000's Tables 1–4): the conventional fuzzy classifier (one Gaussian
 membership per state and signal from the signal's mean and standard deviation in that state,
 combined by the minimum — fuzzy AND — and the state of the largest combined membership) and
@@ -36,7 +41,7 @@ from scipy.special import logsumexp
 from multipih.exceptions import ConfigError, DataFormatError
 from multipih.learning.gmm import GaussianMixtureModel, fit_gmm
 from multipih.monitoring._npz import load_arrays, save_arrays
-from multipih.monitoring.features import N_SIGNALS, check_signals
+from multipih.monitoring.features import N_SIGNALS, SIGNALS, check_signals
 
 VARIANTS = ("per_signal", "joint")
 _FORMAT = "multipih-monitor"
@@ -137,6 +142,16 @@ class _Stacked:
         return top + np.log(np.add.reduceat(ex, self.starts, axis=1))
 
 
+def _check_signal_names(signals: Iterable[str]) -> tuple[str, ...]:
+    names = tuple(signals) if not isinstance(signals, str) else (signals,)
+    bad = [s for s in names if s not in SIGNALS]
+    if not names or bad or len(set(names)) != len(names):
+        raise ConfigError(
+            f"signals: expected distinct names of {list(SIGNALS)}, got {list(names)!r}"
+        )
+    return names
+
+
 class GMMMonitor(_Fitted):
     """EM-GMM contact-state monitor (see the module docstring).
 
@@ -147,6 +162,8 @@ class GMMMonitor(_Fitted):
         reg_covar: regularisation of the covariances (standardised units).
         seed: EM's seed.
         n_init: EM restarts per fit.
+        signals: the names of the signals it reads (of ``SIGNALS``; the data then has all
+            twelve columns); None: every column of the data it is fitted on.
     """
 
     def __init__(
@@ -158,6 +175,7 @@ class GMMMonitor(_Fitted):
         reg_covar: float = 1e-3,
         seed: int = 0,
         n_init: int = 2,
+        signals: Iterable[str] | None = None,
     ) -> None:
         if variant not in VARIANTS:
             raise ConfigError(f"variant: expected one of {list(VARIANTS)}, got {variant!r}")
@@ -169,11 +187,34 @@ class GMMMonitor(_Fitted):
         self.reg_covar = float(reg_covar)
         self.seed = int(seed)
         self.n_init = int(n_init)
+        self.signals = None if signals is None else _check_signal_names(signals)
+        self._cols = (
+            None if self.signals is None else np.array([SIGNALS.index(s) for s in self.signals])
+        )
         self.states_ = None
         self.models_: list[list[GaussianMixtureModel]] = []
 
+    @property
+    def n_inputs(self) -> int:
+        """The columns a sample must have: twelve with ``signals``, else the fitted data's."""
+        if self.signals is not None:
+            return N_SIGNALS
+        self._need_fit()
+        return int(self.mean_.shape[0])
+
+    def _read(self, X: Any, n: int) -> np.ndarray:
+        """The checked samples, the selected signals only."""
+        A = check_signals("X", X, n)
+        return A if self._cols is None else A[:, self._cols]
+
+    def _standardise(self, X: Any) -> np.ndarray:
+        self._need_fit()
+        A = self._read(X, self.n_inputs)
+        return (A - self.mean_) / self.scale_
+
     def fit(self, X: Any, y: Any) -> GMMMonitor:
-        A = check_signals("X", X, np.asarray(X).shape[-1] if np.ndim(X) == 2 else N_SIGNALS)
+        n = N_SIGNALS if self.signals is not None or np.ndim(X) != 2 else np.asarray(X).shape[-1]
+        A = self._read(X, n)
         lab = _check_labels(y, A.shape[0])
         Z = self._standardise_fit(A)
         states = np.unique(lab)
@@ -243,6 +284,8 @@ class GMMMonitor(_Fitted):
             "mean": self.mean_,
             "scale": self.scale_,
         }
+        if self.signals is not None:
+            arrays["signals"] = np.array(self.signals)
         for i, row in enumerate(self.models_):
             for j, m in enumerate(row):
                 arrays[f"m{i}_{j}_weights"] = m.weights
@@ -253,7 +296,11 @@ class GMMMonitor(_Fitted):
     @classmethod
     def load(cls, path: str | os.PathLike[str]) -> GMMMonitor:
         d = _load_arrays(path, "gmm")
-        mon = cls(str(d["variant"][()]))
+        names = [str(s) for s in d["signals"]] if "signals" in d else None
+        try:
+            mon = cls(str(d["variant"][()]), signals=names)
+        except ConfigError as exc:
+            raise DataFormatError(f"{path}: {exc}") from None
         mon.states_ = d["states"].astype(np.int64)
         mon.mean_, mon.scale_ = d["mean"].astype(float), d["scale"].astype(float)
         n_sig = 1 if mon.variant == "joint" else int(mon.mean_.shape[0])
@@ -269,6 +316,10 @@ class GMMMonitor(_Fitted):
             ]
         except KeyError as exc:
             raise DataFormatError(f"{path}: missing array {exc}") from None
+        if mon.signals is not None and mon.mean_.shape != (len(mon.signals),):
+            raise DataFormatError(
+                f"{path}: {len(mon.signals)} signals named, a scale for {mon.mean_.shape[0]}"
+            )
         mon._stack()
         return mon
 

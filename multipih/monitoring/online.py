@@ -97,10 +97,10 @@ class OnlineMonitor:
         config: OnlineMonitorConfig | None = None,
     ) -> None:
         states = model._need_fit()
-        if int(model.mean_.shape[0]) != N_SIGNALS:
+        if model.n_inputs != N_SIGNALS:
             raise ConfigError(
                 f"model: expected a monitor of the {N_SIGNALS} signals, got one of "
-                f"{model.mean_.shape[0]}"
+                f"{model.n_inputs}"
             )
         T = np.asarray(T_world_h, dtype=float)
         if T.shape != (4, 4) or not np.all(np.isfinite(T)):
