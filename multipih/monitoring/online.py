@@ -99,8 +99,7 @@ class OnlineMonitor:
         states = model._need_fit()
         if model.n_inputs != N_SIGNALS:
             raise ConfigError(
-                f"model: expected a monitor of the {N_SIGNALS} signals, got one of "
-                f"{model.n_inputs}"
+                f"model: expected a monitor of the {N_SIGNALS} signals, got one of {model.n_inputs}"
             )
         T = np.asarray(T_world_h, dtype=float)
         if T.shape != (4, 4) or not np.all(np.isfinite(T)):
