@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import csv
+import itertools
 import json
 import math
 import sys
@@ -141,6 +142,62 @@ def test_the_strategy_trial_is_the_seed004_pipeline_trial(monkeypatch: pytest.Mo
 def test_the_upright_strategy_searches_with_the_spiral_only() -> None:
     with pytest.raises(ConfigError, match=r"search\.method: expected 'spiral'"):
         UprightConfig(search=BaselineConfig(method="random"))
+    with pytest.raises(ConfigError, match="yaw_offsets_rad"):
+        UprightConfig(yaw_offsets_rad=())
+    with pytest.raises(ConfigError, match="yaw_offsets_rad"):
+        UprightConfig(yaw_offsets_rad=(0.0, math.nan))
+    with pytest.raises(ConfigError, match="retreat_m"):
+        UprightConfig(retreat_m=0.0)
+
+
+def test_the_yaw_candidates_cover_the_tolerance_at_the_clearance_s_spacing() -> None:
+    from multipih.control.upright import yaw_offsets_rad, yaw_step_rad
+
+    ps = load_set("THT4")
+    cfg = BaselineConfig(method="spiral")
+    step = yaw_step_rad(ps, cfg)
+    # the farthest lead (4.60 mm out) moves by what the pitch leaves of the 0.15 mm clearance
+    c, pitch = 0.15e-3, cfg.pitch_fraction * 2 * 0.15e-3
+    r_max = math.hypot(3.8e-3, 2.6e-3)
+    assert math.tan(step / 2) * r_max == pytest.approx(c - pitch / 2)
+    assert yaw_offsets_rad(ps, cfg, 0.0) == (0.0,)
+    assert yaw_offsets_rad(ps, cfg, 0.4 * step) == (0.0,)  # the straight search covers it
+    for tol_deg in (3.0, 7.0):
+        tol = math.radians(tol_deg)
+        offsets = yaw_offsets_rad(ps, cfg, tol)
+        assert offsets[0] == 0.0
+        assert all(abs(b) >= abs(a) for a, b in itertools.pairwise(offsets))
+        grid = np.linspace(-tol, tol, 2001)  # every yaw of the tolerance has a candidate near
+        nearest = np.min(np.abs(grid[:, None] - np.asarray(offsets)[None]), axis=1)
+        assert nearest.max() <= step / 2 + 1e-12
+        assert len(offsets) == 2 * math.ceil((tol - step / 2) / step) + 1  # no more than needed
+    with pytest.raises(ConfigError, match="yaw_tol_rad"):
+        yaw_offsets_rad(ps, cfg, -0.1)
+    with pytest.raises(ConfigError, match="pitch"):
+        yaw_step_rad(ps, BaselineConfig(method="spiral", pitch_fraction=1.0))
+
+
+def test_the_upright_strategy_turns_to_the_next_yaw_when_a_spiral_finds_nothing() -> None:
+    # THT4, seed 004's ±3° (trial 0: the plate turned −1.28°, no offset): one straight spiral
+    # sweeps its ±1 mm without a drop; with the yaw candidates of the ±3° tolerance it turns
+    # to −1.49° (the third candidate) and inserts
+    sim = baselines.baseline_sim("THT4", "ur5e")
+    hole = robustness.paired_hole_pose(load_set("THT4"), "rot3", 4000, 10.0)
+    truth = robustness.InitialDeviation(
+        hole_offset_h_m=hole.hole_offset_h_m,
+        hole_rot_h_rad=hole.hole_rot_h_rad,
+        start_h_m=(0.0, 0.0, sim.peg_set.peg_length_m + baselines.START_GAP_M),
+    )
+    assert math.degrees(hole.hole_rot_h_rad[2]) == pytest.approx(-1.28, abs=0.01)
+    straight = robustness.make_upright(sim, position_tol_mm=0.0)
+    row = baselines.run_baseline(sim, straight, truth, 4000)
+    assert not row["success"] and row["status"] == "exhausted"
+    turning = robustness.make_upright(sim, position_tol_mm=0.0, yaw_tol_deg=3.0)
+    assert len(turning.config.yaw_offsets_rad) == 5
+    row = baselines.run_baseline(sim, turning, truth, 4000)
+    assert row["success"], row["failure_reason"]
+    assert turning.candidate == 2 and turning.config.yaw_offsets_rad[2] < 0
+    assert row["search_time_s"] > 2 * 7.0  # the two sweeps before count
 
 
 @pytest.fixture(scope="module")

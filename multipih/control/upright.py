@@ -22,11 +22,21 @@ level, the leads pointing down) has no tilt to use — and THT4 cannot be tilted
 
 Stage 2 (the tilt estimate and the compensating turn) has nothing to estimate and is left out.
 The baseline's safety stop (the filtered wrench) and time budget hold through both phases.
+
+**The hole plate's yaw.** The spiral moves in the plane only; an upright part's pegs meet their
+holes together only within about (c − pitch/2)·2 / r_max of the plate's rotation about the hole
+axis (c the radial clearance, r_max the farthest peg from O_p̄: THT4 ±0.75°). For a cell whose
+hole yaw is known only to ±b, :func:`yaw_offsets_rad` spaces yaw candidates that far apart over
+±b, nearest first; when a spiral ends without a drop (swept, or out of its budget) the strategy
+lifts the part ``retreat_m``, returns it to its start, turned about the hole axis by the next
+candidate (ruckig moves, ``motion``), and searches again with a fresh budget. With one
+candidate (0, the default) it is the search above, unchanged.
 """
 
 from __future__ import annotations
 
 import math
+from collections.abc import Iterator
 from dataclasses import asdict, dataclass, field
 from typing import Any
 
@@ -42,7 +52,10 @@ from multipih.control.baseline import (
 from multipih.control.completion import CompletionConfig, CompletionDetector
 from multipih.control.insertion import InsertionConfig, InsertionController
 from multipih.exceptions import ConfigError
-from multipih.sim.types import Observation, PoseIncrement
+from multipih.geometry.spec import PegHoleSet
+from multipih.geometry.transforms import rotz
+from multipih.sim.motion import CartesianMove, MotionLimits
+from multipih.sim.types import Command, Observation, PoseIncrement, PoseTarget
 
 #: the method's name in the experiments' rows and tables
 METHOD = "multipih"
@@ -59,13 +72,33 @@ class UprightConfig:
             episode.
         insertion: stage 3's Algorithm 1 after the drop (method A: no learned regressor).
         completion: stage 3's completion rule (the controller's claim).
+        yaw_offsets_rad: the turns about the hole axis, from the start orientation, to search
+            at, in order (:func:`yaw_offsets_rad`); ``(0.0,)``: one search, no turn [rad].
+        retreat_m: before a turn, the lift off the hole plate along its axis [m].
+        motion: the limits of the moves between searches.
     """
 
     search: BaselineConfig = field(default_factory=BaselineConfig)
     insertion: InsertionConfig = field(default_factory=lambda: InsertionConfig(method="A"))
     completion: CompletionConfig = field(default_factory=CompletionConfig)
+    yaw_offsets_rad: tuple[float, ...] = (0.0,)
+    retreat_m: float = 1e-3
+    motion: MotionLimits = field(
+        default_factory=lambda: MotionLimits(v_lin=0.01, a_lin=0.1, j_lin=1.0, v_rot=0.2)
+    )
 
     def __post_init__(self) -> None:
+        offsets = tuple(float(v) for v in self.yaw_offsets_rad)
+        if not offsets or not all(math.isfinite(v) and abs(v) < math.pi for v in offsets):
+            raise ConfigError(
+                f"yaw_offsets_rad: expected one or more finite turns in (−π, π) [rad], got "
+                f"{self.yaw_offsets_rad!r}"
+            )
+        object.__setattr__(self, "yaw_offsets_rad", offsets)
+        if not (math.isfinite(self.retreat_m) and 0.0 < self.retreat_m <= 0.05):
+            raise ConfigError(f"retreat_m: expected a lift in (0, 0.05] m, got {self.retreat_m!r}")
+        if not isinstance(self.motion, MotionLimits):
+            raise ConfigError(f"motion: expected MotionLimits, got {type(self.motion).__name__}")
         if not isinstance(self.search, BaselineConfig):
             raise ConfigError(f"search: expected BaselineConfig, got {type(self.search).__name__}")
         if self.search.method != "spiral":
@@ -104,7 +137,43 @@ class UprightConfig:
             "search": self.search.as_dict(),
             "insertion": ins,
             "completion": asdict(self.completion),
+            "yaw_offsets_rad": list(self.yaw_offsets_rad),
+            "retreat_m": self.retreat_m,
+            "motion": asdict(self.motion),
         }
+
+
+def yaw_step_rad(peg_set: PegHoleSet, search: BaselineConfig) -> float:
+    """The spacing of the yaw candidates [rad]: twice the turn about O_p̄ that moves the
+    farthest peg by what the spiral's pitch leaves of the radial clearance, (c − pitch/2)."""
+    c = peg_set.radial_clearance_mm * 1e-3
+    pitch = search.pitch_fraction * 2.0 * c
+    r_max = float(np.hypot(*np.asarray(peg_set.layout_mm, dtype=float).T).max()) * 1e-3
+    slack = c - 0.5 * pitch
+    if slack <= 0.0 or r_max <= 0.0:
+        raise ConfigError(
+            f"search.pitch_fraction: a pitch of {pitch * 1e3:.3f} mm leaves no clearance "
+            f"({c * 1e3:.3f} mm) for a yaw error; expected a pitch below twice the clearance"
+        )
+    return 2.0 * math.atan2(slack, r_max)
+
+
+def yaw_offsets_rad(
+    peg_set: PegHoleSet, search: BaselineConfig, yaw_tol_rad: float
+) -> tuple[float, ...]:
+    """Yaw candidates covering ±``yaw_tol_rad`` (the cell's hole-yaw tolerance), each covering
+    ±half :func:`yaw_step_rad`: 0, +δ, −δ, +2δ, −2δ, … up to the first that covers the
+    tolerance; ``(0.0,)`` when the one candidate covers it."""
+    if not (math.isfinite(yaw_tol_rad) and 0.0 <= yaw_tol_rad < math.pi / 2):
+        raise ConfigError(f"yaw_tol_rad: expected a tolerance in [0, π/2), got {yaw_tol_rad!r}")
+    step = yaw_step_rad(peg_set, search)
+    out = [0.0]
+    covered, k = 0.5 * step, 1
+    while covered < yaw_tol_rad:
+        out += [k * step, -k * step]
+        covered = k * step + 0.5 * step
+        k += 1
+    return tuple(out)
 
 
 class UprightStrategy(Controller):
@@ -134,6 +203,8 @@ class UprightStrategy(Controller):
         self._failure = ""
         self._w = np.zeros(6)
         self._max_f = 0.0
+        self._moves: Iterator[PoseTarget] | None = None
+        self.candidate = 0
 
     def reset(self, obs: Observation) -> None:
         self.search.reset(obs)
@@ -145,6 +216,12 @@ class UprightStrategy(Controller):
         self._t0 = float(obs.t_s)
         self._w = np.asarray(obs.wrench_pbar, dtype=float).copy()
         self._max_f = 0.0
+        self._T_start = np.array(obs.T_world_pbar, dtype=float)
+        self._moves = None
+        self.candidate = 0  # the index of the yaw candidate searched now
+        self._search_s_before = 0.0
+        self._catches_before = 0
+        self._search_f_before = 0.0
 
     # -- the BaselineController interface ------------------------------------------------------
 
@@ -152,6 +229,8 @@ class UprightStrategy(Controller):
     def status(self) -> BaselineStatus:
         if self._status_end is not None:
             return self._status_end
+        if self._moves is not None:
+            return BaselineStatus.SEARCH  # between two searches: the search goes on
         return BaselineStatus.INSERTING if self.inserting else self.search.status
 
     @property
@@ -168,16 +247,17 @@ class UprightStrategy(Controller):
 
     @property
     def search_time_s(self) -> float:
-        return self.search.search_time_s
+        """The searches' time in contact, summed over the yaw candidates [s]."""
+        return self._search_s_before + self.search.search_time_s
 
     @property
     def catches_missed(self) -> int:
-        return self.search.catches_missed
+        return self._catches_before + self.search.catches_missed
 
     @property
     def max_force_n(self) -> float:
         """The largest filtered |f| so far [N] (the search's low-pass, both phases)."""
-        return max(self.search.max_force_n, self._max_f)
+        return max(self._search_f_before, self.search.max_force_n, self._max_f)
 
     # -- the control period ----------------------------------------------------------------------
 
@@ -186,21 +266,9 @@ class UprightStrategy(Controller):
         self._failure = "" if status is BaselineStatus.INSERTED else why
         return PoseIncrement.zero()
 
-    def step(self, obs: Observation) -> PoseIncrement:
-        if self.done:
-            return PoseIncrement.zero()
-        # the search's low-pass of the wrench, kept for the safety stop after the drop
-        self._w += self._alpha * (np.asarray(obs.wrench_pbar, dtype=float) - self._w)
-        if not self.inserting:
-            cmd = self.search.step(obs)
-            if self.search.status is not BaselineStatus.INSERTING:
-                return cmd  # searching, caught, or ended (the search's own end)
-            # the drop: stage 3 takes over from here
-            self.inserting = True
-            self.t_insert_s = float(obs.t_s)
-            self.insertion.reset(obs)
-            self.completion.reset()
-            return self.insertion.step(obs)
+    def _check_wrench(self) -> PoseIncrement | None:
+        """The safety stop on the filtered wrench (outside the search's own): the end's
+        command, or None."""
         c = self.config.search
         f_n = float(np.linalg.norm(self._w[:3]))
         m_nm = float(np.linalg.norm(self._w[3:]))
@@ -211,6 +279,60 @@ class UprightStrategy(Controller):
                 f"wrench limit: |f| = {f_n:.2f} N (limit {c.force_limit_n} N), "
                 f"|m| = {m_nm:.3f} N·m (limit {c.torque_limit_nm} N·m)",
             )
+        return None
+
+    def _turn_to_next(self, obs: Observation) -> Iterator[PoseTarget]:
+        """Up ``retreat_m`` along the hole axis, then to the start pose turned about the hole
+        axis (through O_p̄) by the next yaw candidate."""
+        c = self.config
+        dt = c.insertion.dt_s
+        T_h = self.prior.T_world_h
+        T_now = np.array(obs.T_world_pbar, dtype=float)
+        T_up = T_now.copy()
+        T_up[:3, 3] += T_h[:3, 2] * c.retreat_m
+        R_turn = T_h[:3, :3] @ rotz(c.yaw_offsets_rad[self.candidate]) @ T_h[:3, :3].T
+        T_goal = self._T_start.copy()
+        T_goal[:3, :3] = R_turn @ self._T_start[:3, :3]
+        yield from CartesianMove(T_now, T_up, c.motion).targets(dt)
+        yield from CartesianMove(T_up, T_goal, c.motion).targets(dt)
+
+    def step(self, obs: Observation) -> Command:
+        if self.done:
+            return PoseIncrement.zero()
+        # the search's low-pass of the wrench, kept for the safety stop after the drop
+        self._w += self._alpha * (np.asarray(obs.wrench_pbar, dtype=float) - self._w)
+        if self._moves is not None:  # between two searches
+            move = next(self._moves, None)
+            if move is not None:
+                return self._check_wrench() or move
+            self._moves = None
+            self.search.reset(obs)  # a fresh spiral (and budget) around the turned start
+            self._t0 = float(obs.t_s)
+        if not self.inserting:
+            cmd = self.search.step(obs)
+            status = self.search.status
+            if status in (
+                BaselineStatus.EXHAUSTED,
+                BaselineStatus.TIMEOUT,
+            ) and self.candidate + 1 < len(self.config.yaw_offsets_rad):
+                self._search_s_before += self.search.search_time_s
+                self._catches_before += self.search.catches_missed
+                self._search_f_before = max(self._search_f_before, self.search.max_force_n)
+                self.candidate += 1
+                self._moves = self._turn_to_next(obs)
+                return next(self._moves)
+            if status is not BaselineStatus.INSERTING:
+                return cmd  # searching, caught, or ended (the search's own end)
+            # the drop: stage 3 takes over from here
+            self.inserting = True
+            self.t_insert_s = float(obs.t_s)
+            self.insertion.reset(obs)
+            self.completion.reset()
+            return self.insertion.step(obs)
+        c = self.config.search
+        stop = self._check_wrench()
+        if stop is not None:
+            return stop
         if float(obs.t_s) - self._t0 > c.budget_s:
             return self._end(BaselineStatus.TIMEOUT, f"time budget {c.budget_s} s")
         if self.completion.update(obs, float(obs.wrench_pbar[2])):

@@ -172,7 +172,8 @@ def _multipih_trial(spec: dict[str, Any]) -> dict[str, Any]:
 
         sim = baseline_sim(peg_set, spec["drive"])
         hole = paired_hole_pose(peg_set, spec["scenario"], spec["seed"], spec["tilt_spread_deg"])
-        ctrl = make_upright(sim, position_tol_mm=SEED004_SCENARIOS[spec["scenario"]][0])
+        pos_mm, yaw_deg = SEED004_SCENARIOS[spec["scenario"]]
+        ctrl = make_upright(sim, position_tol_mm=pos_mm, yaw_tol_deg=yaw_deg)
         truth = InitialDeviation(
             hole_offset_h_m=hole.hole_offset_h_m,
             hole_rot_h_rad=hole.hole_rot_h_rad,
@@ -181,6 +182,8 @@ def _multipih_trial(spec: dict[str, Any]) -> dict[str, Any]:
         row = run_baseline(sim, ctrl, truth, spec["seed"])
         row.pop("config")
         row["insertion_start_s"] = math.nan if ctrl.t_insert_s is None else ctrl.t_insert_s
+        row["yaw_candidates"] = len(ctrl.config.yaw_offsets_rad)
+        row["yaw_candidate_used"] = ctrl.candidate
         row["variant"] = "upright"
         return row
     from multipih.experiment.pipeline import pipeline_trial
@@ -218,15 +221,18 @@ def _start_gap_m() -> float:
     return START_GAP_M
 
 
-def make_upright(sim: Sim, *, position_tol_mm: float) -> UprightStrategy:
+def make_upright(sim: Sim, *, position_tol_mm: float, yaw_tol_deg: float = 0.0) -> UprightStrategy:
     """multipih's upright strategy for a simulator's set (:class:`multipih.control.upright.
     UprightStrategy`), from the belief: the spiral search of seed 004's spiral baseline over
-    the cell's position tolerance (:func:`multipih.experiment.baselines.make_baseline`), then
-    stage 3's Algorithm 1 (method A) with the experiments' CAD-derived zones
-    (:func:`multipih.experiment.demonstrations.insertion_config`) and the rotation pivot at the
-    hull pair's tips."""
+    the cell's position tolerance (:func:`multipih.experiment.baselines.make_baseline`), at
+    the yaw candidates that cover the cell's hole-yaw tolerance
+    (:func:`multipih.control.upright.yaw_offsets_rad`; one, 0, for a tolerance the spiral
+    covers alone), then stage 3's Algorithm 1 (method A) with the experiments' CAD-derived
+    zones (:func:`multipih.experiment.demonstrations.insertion_config`) and the rotation pivot
+    at the hull pair's tips."""
     from dataclasses import replace
 
+    from multipih.control.upright import yaw_offsets_rad
     from multipih.experiment.baselines import make_baseline
     from multipih.experiment.demonstrations import insertion_config
 
@@ -234,7 +240,9 @@ def make_upright(sim: Sim, *, position_tol_mm: float) -> UprightStrategy:
     ins = replace(
         insertion_config(sim.peg_set, method="A", pivot="hull_tips"), contact_within_m=None
     )
-    return UprightStrategy(UprightConfig(search=base.config, insertion=ins), base.prior)
+    offsets = yaw_offsets_rad(sim.peg_set, base.config, math.radians(yaw_tol_deg))
+    cfg = UprightConfig(search=base.config, insertion=ins, yaw_offsets_rad=offsets)
+    return UprightStrategy(cfg, base.prior)
 
 
 for _name, _label, _paper in (
