@@ -326,3 +326,48 @@ def test_a_method_registers_once_and_names_its_paper_row() -> None:
         )
     with pytest.raises(ConfigError, match="paper: expected one of"):
         robustness.RobustnessMethod("sac_sv", "SAC-SV", robustness.robustness_trial, "SAC")
+
+
+def test_stage3_on_trial_at_a_catch_takes_a_wedging_plate_in() -> None:
+    # THT4 pos2rot3 trial 5 (the plate turned −1.02°, off by (0.95, 1.24) mm): the leads line up
+    # well enough to start in at a catch and wedge; the search, compliant in the plane only,
+    # swings between the walls onto the 15 N limit. Stage 3 on trial from the catch (compliant
+    # in γ) takes them in at the same yaw candidate.
+    import dataclasses
+
+    from multipih.control.upright import UprightStrategy
+
+    sim = baselines.baseline_sim("THT4", "ur5e")
+    hole = robustness.paired_hole_pose(load_set("THT4"), "pos2rot3", 4005, 10.0)
+    truth = robustness.InitialDeviation(
+        hole_offset_h_m=hole.hole_offset_h_m,
+        hole_rot_h_rad=hole.hole_rot_h_rad,
+        start_h_m=(0.0, 0.0, sim.peg_set.peg_length_m + baselines.START_GAP_M),
+    )
+    ctrl = robustness.make_upright(sim, position_tol_mm=2.0, yaw_tol_deg=3.0)
+    assert ctrl.config.catch_trial_s == pytest.approx(3 * 3e-4 / 1e-3)
+    row = baselines.run_baseline(sim, ctrl, truth, 4005)
+    assert row["success"] and ctrl.candidate == 0, row["failure_reason"]
+    without = UprightStrategy(dataclasses.replace(ctrl.config, catch_trial_s=None), ctrl.prior)
+    row = baselines.run_baseline(sim, without, truth, 4005)
+    assert row["status"] == "force_limit"
+    with pytest.raises(ConfigError, match="catch_trial_s"):
+        UprightConfig(catch_trial_s=0.0)
+
+
+def test_a_catch_stage3_cannot_take_in_goes_back_and_the_search_goes_on() -> None:
+    # pos2rot3 trial 2 (the plate turned −1.63°): a catch at a yaw candidate that cannot go in;
+    # stage 3's trial ends without the drop, the part returns to the catch and the search goes
+    # on — here through the turns to the third candidate (−1.49°), which inserts
+    sim = baselines.baseline_sim("THT4", "ur5e")
+    hole = robustness.paired_hole_pose(load_set("THT4"), "pos2rot3", 4002, 10.0)
+    truth = robustness.InitialDeviation(
+        hole_offset_h_m=hole.hole_offset_h_m,
+        hole_rot_h_rad=hole.hole_rot_h_rad,
+        start_h_m=(0.0, 0.0, sim.peg_set.peg_length_m + baselines.START_GAP_M),
+    )
+    ctrl = robustness.make_upright(sim, position_tol_mm=2.0, yaw_tol_deg=3.0)
+    row = baselines.run_baseline(sim, ctrl, truth, 4002)
+    assert row["success"], row["failure_reason"]
+    assert ctrl.catch_trials >= 1 and ctrl.candidate == 2
+    assert row["catches_missed"] >= ctrl.catch_trials  # the search resumed after each

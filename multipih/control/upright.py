@@ -76,6 +76,10 @@ class UprightConfig:
             at, in order (:func:`yaw_offsets_rad`); ``(0.0,)``: one search, no turn [rad].
         retreat_m: before a turn, the lift off the hole plate along its axis [m].
         motion: the limits of the moves between searches.
+        catch_trial_s: stage 3 also takes over at a *catch* (the search stopped in the plane,
+            waiting for a drop), on trial: if within this time the pegs have not gone the
+            search's ``drop_m`` deeper than at the catch, the part goes back to where it was
+            caught and the search goes on [s]; None: stage 3 only from the drop.
     """
 
     search: BaselineConfig = field(default_factory=BaselineConfig)
@@ -86,6 +90,7 @@ class UprightConfig:
     motion: MotionLimits = field(
         default_factory=lambda: MotionLimits(v_lin=0.01, a_lin=0.1, j_lin=1.0, v_rot=0.2)
     )
+    catch_trial_s: float | None = None
 
     def __post_init__(self) -> None:
         offsets = tuple(float(v) for v in self.yaw_offsets_rad)
@@ -99,6 +104,12 @@ class UprightConfig:
             raise ConfigError(f"retreat_m: expected a lift in (0, 0.05] m, got {self.retreat_m!r}")
         if not isinstance(self.motion, MotionLimits):
             raise ConfigError(f"motion: expected MotionLimits, got {type(self.motion).__name__}")
+        if self.catch_trial_s is not None and not (
+            math.isfinite(self.catch_trial_s) and self.catch_trial_s > 0.0
+        ):
+            raise ConfigError(
+                f"catch_trial_s: expected a time > 0 [s] or None, got {self.catch_trial_s!r}"
+            )
         if not isinstance(self.search, BaselineConfig):
             raise ConfigError(f"search: expected BaselineConfig, got {type(self.search).__name__}")
         if self.search.method != "spiral":
@@ -140,6 +151,7 @@ class UprightConfig:
             "yaw_offsets_rad": list(self.yaw_offsets_rad),
             "retreat_m": self.retreat_m,
             "motion": asdict(self.motion),
+            "catch_trial_s": self.catch_trial_s,
         }
 
 
@@ -204,7 +216,11 @@ class UprightStrategy(Controller):
         self._w = np.zeros(6)
         self._max_f = 0.0
         self._moves: Iterator[PoseTarget] | None = None
+        self._resume_after_moves = False
+        self._trial: tuple[float, float, np.ndarray] | None = None
+        self._tried_at: list[np.ndarray] = []
         self.candidate = 0
+        self.catch_trials = 0
 
     def reset(self, obs: Observation) -> None:
         self.search.reset(obs)
@@ -218,7 +234,11 @@ class UprightStrategy(Controller):
         self._max_f = 0.0
         self._T_start = np.array(obs.T_world_pbar, dtype=float)
         self._moves = None
+        self._resume_after_moves = False  # the moves end back at a catch: the search goes on
+        self._trial = None  # stage 3 on trial at a catch: (t, height, pose) at the catch
+        self._tried_at = []  # where trials found nothing (O_p̄, world)
         self.candidate = 0  # the index of the yaw candidate searched now
+        self.catch_trials = 0  # stage 3 trials at a catch that went back to the search
         self._search_s_before = 0.0
         self._catches_before = 0
         self._search_f_before = 0.0
@@ -296,6 +316,39 @@ class UprightStrategy(Controller):
         yield from CartesianMove(T_now, T_up, c.motion).targets(dt)
         yield from CartesianMove(T_up, T_goal, c.motion).targets(dt)
 
+    def _may_trial(self, obs: Observation) -> bool:
+        """A catch is tried with stage 3 (``catch_trial_s``) unless it is within one spiral
+        pitch of a catch tried before without success (the search must move on from it)."""
+        if self.config.catch_trial_s is None:
+            return False
+        p = np.asarray(obs.T_world_pbar, dtype=float)[:3, 3]
+        return all(float(np.linalg.norm(p - q)) > self.search.pitch_m for q in self._tried_at)
+
+    def _back_to_catch(self, obs: Observation, T_catch: np.ndarray) -> Command:
+        """Stage 3's trial at a catch found nothing: up ``retreat_m``, back over the pose of
+        the catch and down to it; the search then goes on from its catch."""
+        c = self.config
+        dt = c.insertion.dt_s
+        up = self.prior.T_world_h[:3, 2] * c.retreat_m
+        T_now = np.array(obs.T_world_pbar, dtype=float)
+        T_up, T_over = T_now.copy(), T_catch.copy()
+        T_up[:3, 3] += up
+        T_over[:3, 3] += up
+
+        def moves() -> Iterator[PoseTarget]:
+            yield from CartesianMove(T_now, T_up, c.motion).targets(dt)
+            yield from CartesianMove(T_up, T_over, c.motion).targets(dt)
+            yield from CartesianMove(T_over, T_catch, c.motion).targets(dt)
+
+        self._trial = None
+        self.inserting = False
+        self.t_insert_s = None
+        self.catch_trials += 1
+        self._tried_at.append(T_catch[:3, 3].copy())
+        self._resume_after_moves = True
+        self._moves = moves()
+        return next(self._moves)
+
     def step(self, obs: Observation) -> Command:
         if self.done:
             return PoseIncrement.zero()
@@ -306,8 +359,11 @@ class UprightStrategy(Controller):
             if move is not None:
                 return self._check_wrench() or move
             self._moves = None
-            self.search.reset(obs)  # a fresh spiral (and budget) around the turned start
-            self._t0 = float(obs.t_s)
+            if self._resume_after_moves:  # back where it was caught: the same spiral goes on
+                self._resume_after_moves = False
+            else:
+                self.search.reset(obs)  # a fresh spiral (and budget) around the turned start
+                self._t0 = float(obs.t_s)
         if not self.inserting:
             cmd = self.search.step(obs)
             status = self.search.status
@@ -321,9 +377,13 @@ class UprightStrategy(Controller):
                 self.candidate += 1
                 self._moves = self._turn_to_next(obs)
                 return next(self._moves)
-            if status is not BaselineStatus.INSERTING:
+            if status is BaselineStatus.CAUGHT and self._may_trial(obs):
+                # stage 3 on trial from the catch (the search is not stepped meanwhile)
+                h = self.search.height_m(obs)
+                self._trial = (float(obs.t_s), h, np.array(obs.T_world_pbar, dtype=float))
+            elif status is not BaselineStatus.INSERTING:
                 return cmd  # searching, caught, or ended (the search's own end)
-            # the drop: stage 3 takes over from here
+            # the drop (or a catch, on trial): stage 3 takes over from here
             self.inserting = True
             self.t_insert_s = float(obs.t_s)
             self.insertion.reset(obs)
@@ -333,6 +393,12 @@ class UprightStrategy(Controller):
         stop = self._check_wrench()
         if stop is not None:
             return stop
+        if self._trial is not None:
+            t_catch, h_catch, T_catch = self._trial
+            if h_catch - self.search.height_m(obs) >= c.drop_m:
+                self._trial = None  # the pegs went in: stage 3 keeps it
+            elif float(obs.t_s) - t_catch > float(self.config.catch_trial_s or 0.0):
+                return self._back_to_catch(obs, T_catch)
         if float(obs.t_s) - self._t0 > c.budget_s:
             return self._end(BaselineStatus.TIMEOUT, f"time budget {c.budget_s} s")
         if self.completion.update(obs, float(obs.wrench_pbar[2])):

@@ -227,9 +227,10 @@ def make_upright(sim: Sim, *, position_tol_mm: float, yaw_tol_deg: float = 0.0) 
     the cell's position tolerance (:func:`multipih.experiment.baselines.make_baseline`), at
     the yaw candidates that cover the cell's hole-yaw tolerance
     (:func:`multipih.control.upright.yaw_offsets_rad`; one, 0, for a tolerance the spiral
-    covers alone), then stage 3's Algorithm 1 (method A) with the experiments' CAD-derived
-    zones (:func:`multipih.experiment.demonstrations.insertion_config`) and the rotation pivot
-    at the hull pair's tips."""
+    covers alone), stage 3 on trial at a catch (``catch_trial_s``: 3 × the search's drop at
+    stage 3's approach speed, 0.9 s), then stage 3's Algorithm 1 (method A) with the
+    experiments' CAD-derived zones (:func:`multipih.experiment.demonstrations.insertion_config`)
+    and the rotation pivot at the hull pair's tips."""
     from dataclasses import replace
 
     from multipih.control.upright import yaw_offsets_rad
@@ -241,8 +242,16 @@ def make_upright(sim: Sim, *, position_tol_mm: float, yaw_tol_deg: float = 0.0) 
         insertion_config(sim.peg_set, method="A", pivot="hull_tips"), contact_within_m=None
     )
     offsets = yaw_offsets_rad(sim.peg_set, base.config, math.radians(yaw_tol_deg))
-    cfg = UprightConfig(search=base.config, insertion=ins, yaw_offsets_rad=offsets)
+    # stage 3's trial at a catch: the search's drop at stage 3's guarded approach speed, thrice
+    trial_s = CATCH_TRIAL_MARGIN * base.config.drop_m / ins.approach_vz
+    cfg = UprightConfig(
+        search=base.config, insertion=ins, yaw_offsets_rad=offsets, catch_trial_s=trial_s
+    )
     return UprightStrategy(cfg, base.prior)
+
+
+#: stage 3's trial at a catch lasts this many times the drop's time at the approach speed
+CATCH_TRIAL_MARGIN = 3.0
 
 
 for _name, _label, _paper in (
