@@ -183,11 +183,7 @@ def test_the_upright_strategy_turns_to_the_next_yaw_when_a_spiral_finds_nothing(
     # to −1.49° (the third candidate) and inserts
     sim = baselines.baseline_sim("THT4", "ur5e")
     hole = robustness.paired_hole_pose(load_set("THT4"), "rot3", 4000, 10.0)
-    truth = robustness.InitialDeviation(
-        hole_offset_h_m=hole.hole_offset_h_m,
-        hole_rot_h_rad=hole.hole_rot_h_rad,
-        start_h_m=(0.0, 0.0, sim.peg_set.peg_length_m + baselines.START_GAP_M),
-    )
+    truth = baselines.start_above(sim.peg_set, hole)
     assert math.degrees(hole.hole_rot_h_rad[2]) == pytest.approx(-1.28, abs=0.01)
     straight = robustness.make_upright(sim, position_tol_mm=0.0)
     row = baselines.run_baseline(sim, straight, truth, 4000)
@@ -339,11 +335,7 @@ def test_stage3_on_trial_at_a_catch_takes_a_wedging_plate_in() -> None:
 
     sim = baselines.baseline_sim("THT4", "ur5e")
     hole = robustness.paired_hole_pose(load_set("THT4"), "pos2rot3", 4005, 10.0)
-    truth = robustness.InitialDeviation(
-        hole_offset_h_m=hole.hole_offset_h_m,
-        hole_rot_h_rad=hole.hole_rot_h_rad,
-        start_h_m=(0.0, 0.0, sim.peg_set.peg_length_m + baselines.START_GAP_M),
-    )
+    truth = baselines.start_above(sim.peg_set, hole)
     ctrl = robustness.make_upright(sim, position_tol_mm=2.0, yaw_tol_deg=3.0)
     assert ctrl.config.catch_trial_s == pytest.approx(3 * 3e-4 / 1e-3)
     row = baselines.run_baseline(sim, ctrl, truth, 4005)
@@ -361,11 +353,7 @@ def test_a_catch_stage3_cannot_take_in_goes_back_and_the_search_goes_on() -> Non
     # on — here through the turns to the third candidate (−1.49°), which inserts
     sim = baselines.baseline_sim("THT4", "ur5e")
     hole = robustness.paired_hole_pose(load_set("THT4"), "pos2rot3", 4002, 10.0)
-    truth = robustness.InitialDeviation(
-        hole_offset_h_m=hole.hole_offset_h_m,
-        hole_rot_h_rad=hole.hole_rot_h_rad,
-        start_h_m=(0.0, 0.0, sim.peg_set.peg_length_m + baselines.START_GAP_M),
-    )
+    truth = baselines.start_above(sim.peg_set, hole)
     ctrl = robustness.make_upright(sim, position_tol_mm=2.0, yaw_tol_deg=3.0)
     row = baselines.run_baseline(sim, ctrl, truth, 4002)
     assert row["success"], row["failure_reason"]

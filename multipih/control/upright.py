@@ -35,6 +35,7 @@ candidate (0, the default) it is the search above, unchanged.
 
 from __future__ import annotations
 
+import itertools
 import math
 from collections.abc import Iterator
 from dataclasses import asdict, dataclass, field
@@ -301,20 +302,27 @@ class UprightStrategy(Controller):
             )
         return None
 
+    def _via(self, *poses: np.ndarray) -> Iterator[PoseTarget]:
+        """Ruckig moves (``motion``) through ``poses``, one target per control period."""
+        c = self.config
+        for a, b in itertools.pairwise(poses):
+            yield from CartesianMove(a, b, c.motion).targets(c.insertion.dt_s)
+
+    def _lifted(self, T_world_pbar: np.ndarray) -> np.ndarray:
+        """The pose ``retreat_m`` higher along the hole axis."""
+        T = np.array(T_world_pbar, dtype=float)
+        T[:3, 3] += self.prior.T_world_h[:3, 2] * self.config.retreat_m
+        return T
+
     def _turn_to_next(self, obs: Observation) -> Iterator[PoseTarget]:
         """Up ``retreat_m`` along the hole axis, then to the start pose turned about the hole
         axis (through O_p̄) by the next yaw candidate."""
-        c = self.config
-        dt = c.insertion.dt_s
-        T_h = self.prior.T_world_h
-        T_now = np.array(obs.T_world_pbar, dtype=float)
-        T_up = T_now.copy()
-        T_up[:3, 3] += T_h[:3, 2] * c.retreat_m
-        R_turn = T_h[:3, :3] @ rotz(c.yaw_offsets_rad[self.candidate]) @ T_h[:3, :3].T
+        R_h = self.prior.T_world_h[:3, :3]
+        R_turn = R_h @ rotz(self.config.yaw_offsets_rad[self.candidate]) @ R_h.T
         T_goal = self._T_start.copy()
         T_goal[:3, :3] = R_turn @ self._T_start[:3, :3]
-        yield from CartesianMove(T_now, T_up, c.motion).targets(dt)
-        yield from CartesianMove(T_up, T_goal, c.motion).targets(dt)
+        T_now = np.array(obs.T_world_pbar, dtype=float)
+        return self._via(T_now, self._lifted(T_now), T_goal)
 
     def _may_trial(self, obs: Observation) -> bool:
         """A catch is tried with stage 3 (``catch_trial_s``) unless it is within one spiral
@@ -327,26 +335,14 @@ class UprightStrategy(Controller):
     def _back_to_catch(self, obs: Observation, T_catch: np.ndarray) -> Command:
         """Stage 3's trial at a catch found nothing: up ``retreat_m``, back over the pose of
         the catch and down to it; the search then goes on from its catch."""
-        c = self.config
-        dt = c.insertion.dt_s
-        up = self.prior.T_world_h[:3, 2] * c.retreat_m
         T_now = np.array(obs.T_world_pbar, dtype=float)
-        T_up, T_over = T_now.copy(), T_catch.copy()
-        T_up[:3, 3] += up
-        T_over[:3, 3] += up
-
-        def moves() -> Iterator[PoseTarget]:
-            yield from CartesianMove(T_now, T_up, c.motion).targets(dt)
-            yield from CartesianMove(T_up, T_over, c.motion).targets(dt)
-            yield from CartesianMove(T_over, T_catch, c.motion).targets(dt)
-
         self._trial = None
         self.inserting = False
         self.t_insert_s = None
         self.catch_trials += 1
         self._tried_at.append(T_catch[:3, 3].copy())
         self._resume_after_moves = True
-        self._moves = moves()
+        self._moves = self._via(T_now, self._lifted(T_now), self._lifted(T_catch), T_catch)
         return next(self._moves)
 
     def step(self, obs: Observation) -> Command:

@@ -56,6 +56,16 @@ def baseline_sim(peg_set: PegHoleSet | str, drive: str = "ur5e") -> Sim:
     return cached
 
 
+def start_above(peg_set: PegHoleSet, hole_pose: InitialDeviation) -> InitialDeviation:
+    """A baseline episode's truth: the hole plate's pose, the part upright with its tips
+    :data:`START_GAP_M` above the nominal top face (seed 004's start)."""
+    return InitialDeviation(
+        hole_offset_h_m=hole_pose.hole_offset_h_m,
+        hole_rot_h_rad=hole_pose.hole_rot_h_rad,
+        start_h_m=(0.0, 0.0, peg_set.peg_length_m + START_GAP_M),
+    )
+
+
 def scenario_spread(scenario: str | tuple[float, float]) -> tuple[float, float]:
     """(a [mm], b [deg]) of a scenario: one of seed 004's by name
     (:data:`multipih.scenario.SEED004_SCENARIOS`) or the pair itself."""
@@ -176,11 +186,7 @@ def run_baseline_episode(
         raise ConfigError(
             f"hole_pose: expected an InitialDeviation, got {type(hole_pose).__name__}"
         )
-    truth = InitialDeviation(
-        hole_offset_h_m=hole_pose.hole_offset_h_m,
-        hole_rot_h_rad=hole_pose.hole_rot_h_rad,
-        start_h_m=(0.0, 0.0, spec.peg_length_m + START_GAP_M),
-    )
+    truth = start_above(spec, hole_pose)
     ctrl = make_baseline(sim, method, position_tol_mm=a_mm, seed=seed, **overrides)
     row = run_baseline(sim, ctrl, truth, seed)
     row.update(

@@ -168,18 +168,13 @@ def variant_of(peg_set: PegHoleSet, tilt_spread_deg: float = 10.0) -> str:
 def _multipih_trial(spec: dict[str, Any]) -> dict[str, Any]:
     peg_set = load_set(spec["set"])
     if variant_of(peg_set, spec["tilt_spread_deg"]) == "upright":
-        from multipih.experiment.baselines import baseline_sim, run_baseline
+        from multipih.experiment.baselines import baseline_sim, run_baseline, start_above
 
         sim = baseline_sim(peg_set, spec["drive"])
         hole = paired_hole_pose(peg_set, spec["scenario"], spec["seed"], spec["tilt_spread_deg"])
         pos_mm, yaw_deg = SEED004_SCENARIOS[spec["scenario"]]
         ctrl = make_upright(sim, position_tol_mm=pos_mm, yaw_tol_deg=yaw_deg)
-        truth = InitialDeviation(
-            hole_offset_h_m=hole.hole_offset_h_m,
-            hole_rot_h_rad=hole.hole_rot_h_rad,
-            start_h_m=(0.0, 0.0, peg_set.peg_length_m + _start_gap_m()),
-        )
-        row = run_baseline(sim, ctrl, truth, spec["seed"])
+        row = run_baseline(sim, ctrl, start_above(peg_set, hole), spec["seed"])
         row.pop("config")
         row["insertion_start_s"] = math.nan if ctrl.t_insert_s is None else ctrl.t_insert_s
         row["yaw_candidates"] = len(ctrl.config.yaw_offsets_rad)
@@ -213,12 +208,6 @@ def _multipih_trial(spec: dict[str, Any]) -> dict[str, Any]:
         }
     )
     return row
-
-
-def _start_gap_m() -> float:
-    from multipih.experiment.baselines import START_GAP_M
-
-    return START_GAP_M
 
 
 def make_upright(sim: Sim, *, position_tol_mm: float, yaw_tol_deg: float = 0.0) -> UprightStrategy:

@@ -40,17 +40,7 @@ N_SIGNALS = len(SIGNALS)
 #: hole poses. The plate sits on the table: its height is not drawn. (The tilts carry the
 #: grasp's error, ±10° about θ₀ in r_y, against the ~40° the plate turns between the
 #: constrained state and the insertion: kept.)
-HOLE_INVARIANT_SIGNALS = (
-    "f_x_n",
-    "f_y_n",
-    "f_z_n",
-    "m_x_nm",
-    "m_y_nm",
-    "m_z_nm",
-    "z_mm",
-    "r_x_deg",
-    "r_y_deg",
-)
+HOLE_INVARIANT_SIGNALS = tuple(s for s in SIGNALS if s not in ("x_mm", "y_mm", "r_z_deg"))
 
 
 def signals(obs: Observation, T_world_h: np.ndarray) -> np.ndarray:
