@@ -87,18 +87,28 @@ def test_a_person_demonstrates_and_saves(app: Any, page: Any) -> None:
     ring[:, int(0.66 * W) :] = False  # not the panel
     ys, xs = np.nonzero(ring)
     assert xs.size > 30, "the gizmo's ring is not drawn"
-    k = int(np.argsort(ys)[ys.size // 2])
-    x0, y0 = float(xs[k]), float(ys[k])
-    events0 = app.client_events
-    page.mouse.move(x0, y0)
-    page.mouse.down()
-    for dx in (1, 2, 3):  # a short drag along the ring (a few pixels are degrees)
-        page.mouse.move(x0 + dx, y0 + 0.3 * dx)
-        time.sleep(0.05)
-    page.mouse.up()
-    wait_for(
-        lambda: app.client_events > events0, timeout_s=90.0, what="the drag to reach the server"
-    )
+    # a drag along the ring from one of its pixels; a pixel of the drawn line can sit just off
+    # the ring's pick area, so a few pixels along it are tried (each drag is a few degrees)
+    order = np.argsort(ys)
+    dragged = False
+    for frac in (0.5, 0.35, 0.65, 0.2, 0.8):
+        k = int(order[int(frac * (ys.size - 1))])
+        x0, y0 = float(xs[k]), float(ys[k])
+        events0 = app.client_events
+        page.mouse.move(x0, y0)
+        page.mouse.down()
+        for dx in (1, 2, 3):  # a few pixels are degrees
+            page.mouse.move(x0 + dx, y0 + 0.3 * dx)
+            time.sleep(0.05)
+        page.mouse.up()
+        t0 = time.monotonic()
+        while time.monotonic() - t0 < 30.0 and app.client_events <= events0:
+            time.sleep(0.2)
+        if app.client_events > events0:
+            dragged = True
+            break
+        print(f"no event from a drag at ({x0:.0f}, {y0:.0f}); the next pixel of the ring")
+    assert dragged, "no drag on the ring reached the server"
     wait_for(lambda: abs(s.target_rad) > 1e-4, timeout_s=30.0, what="the drag to set a target")
     assert abs(math.degrees(s.target_rad)) <= s.config.max_target_deg + 1e-9
     print(f"drag: target {math.degrees(s.target_rad):+.2f}°")
