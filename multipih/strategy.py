@@ -88,6 +88,15 @@ class StrategyConfig:
         probe_window_s: the estimation window [s] (one sample per control period).
         probe_damping_ns_m: the press admittance's damping on translations [N·s/m].
         probe_approach_vel_m_s, probe_rock_vel_m_s: its speed limits while settling / rocking.
+        probe_contact_vel_m_s: the press's speed limit once the plate is within
+            ``probe_slow_zone_m`` of the height (along the nominal hole axis) at which stage 1
+            declared the constrained state — the last stretch of the return from the tare
+            lift, and the whole press without one. The constrained state can hold a hull
+            peg's tilted tip across its hole's mouth (the tip's chord spans the mouth's:
+            three rim points); pressed on at ``probe_approach_vel_m_s`` the tip wedges
+            within a few µm (6 → 55–73 N in 6 ms, faster than the press can turn round:
+            docs/strategy.md) [m/s].
+        probe_slow_zone_m: how far above the declared height the slow stretch starts [m].
         tare_lift_m: before the press, lift this far off the contact to zero the sensor in free
             space (its bias drifts through stage 1); 0 skips it [m].
         tare_wait_s: hold still this long in free space before zeroing [s].
@@ -159,6 +168,8 @@ class StrategyConfig:
     probe_damping_ns_m: float = 1500.0
     probe_approach_vel_m_s: float = 0.002
     probe_rock_vel_m_s: float = 0.006
+    probe_contact_vel_m_s: float = 0.0003
+    probe_slow_zone_m: float = 0.0002
     tare_lift_m: float = 0.0015
     tare_wait_s: float = 0.3
     tare_before_stage3: bool = True
@@ -209,8 +220,10 @@ class StrategyConfig:
             "probe_damping_ns_m",
             "probe_approach_vel_m_s",
             "probe_rock_vel_m_s",
+            "probe_contact_vel_m_s",
         ):
             check_positive(name, getattr(self, name))
+        check_nonneg("probe_slow_zone_m", self.probe_slow_zone_m)
         check_nonneg("probe_settle_s", self.probe_settle_s)
         check_range("tare_lift_m", self.tare_lift_m, 0.0, 0.01)
         check_nonneg("tare_wait_s", self.tare_wait_s)
@@ -462,6 +475,8 @@ class ThreeStageStrategy(Controller):
         self._window: list[np.ndarray] = []
         self._betas: list[float] = []
         self._press: AdmittanceController | None = None
+        self._press_slow = False  # the press at probe_contact_vel_m_s (its last stretch)
+        self._h_declared_m = 0.0  # O_p̄ along the nominal hole axis at the declaration [m]
         self._lift_done: float | None = None
         # the estimate-and-plan under way (its chunks, :meth:`_estimate_chunk`)
         self._pending: Generator[None, Observation, Command] | None = None
@@ -582,6 +597,7 @@ class ThreeStageStrategy(Controller):
                 return self._abort(obs, f"stage 1: {self._stage1.failure}")
             if self._stage1.reached:
                 self._event(t, "constrained_state", residuals=self._stage1.residuals.tolist())
+                self._h_declared_m = self._height_m(obs)
                 if c.hole_axes == "measured":
                     self._measure_hole_yaw(obs)
                 self._enter(Stage.STAGE2, t, "lift" if c.tare_lift_m > 0 else "settle")
@@ -677,6 +693,10 @@ class ThreeStageStrategy(Controller):
         self._set_hole_frame(T_h @ make_T(rotz(psi)))
         self._event(obs.t_s, "hole_yaw", yaw_rad=psi)
 
+    def _height_m(self, obs: Observation) -> float:
+        """O_p̄ along the nominal hole axis (the tare lift's axis) [m] (the robot's own pose)."""
+        return float(self.info.T_world_h[:3, 2] @ obs.T_world_pbar[:3, 3])
+
     def _beta(self, obs: Observation) -> float:
         """The robot's own rotation of {p̄} about Y relative to the hole axes [rad]."""
         return rot_y_angle_rad((self._T_h_world @ obs.T_world_pbar)[:3, :3])
@@ -709,6 +729,18 @@ class ThreeStageStrategy(Controller):
             if self._press is None:
                 self._press = self._press_controller(c.probe_approach_vel_m_s)
                 self._press.reset(obs)
+                self._press_slow = False
+            if (
+                self.substate == "settle"
+                and not self._press_slow
+                and self._height_m(obs) - self._h_declared_m <= c.probe_slow_zone_m
+            ):
+                # the last stretch to the constrained state: slowly (see probe_contact_vel_m_s)
+                slow = self._press_controller(c.probe_contact_vel_m_s)
+                slow.reset(obs)
+                slow.set_velocity(self._press.v)
+                self._press = slow
+                self._press_slow = True
             v = self._press.velocity(obs.wrench_pbar)
             v[3:] = 0.0  # rotations held, except the rock
             in_contact = obs.wrench_pbar[2] > 0.5 * c.probe_press_n

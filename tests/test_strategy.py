@@ -212,3 +212,50 @@ def test_a_spread_estimate_gives_the_same_estimate_a_few_held_steps_later() -> N
     assert isinstance(cmds4[0], PoseIncrement) and not cmds4[0].delta_pbar.any()
     assert not isinstance(cmds4[1], PoseIncrement)
     np.testing.assert_allclose(cmds4[1].T_world_pbar, cmds1[0].T_world_pbar, atol=1e-9)
+
+
+def _stage2_of_the_q2_wedge(**config: object) -> tuple[object, float, float]:
+    """Stages 1 and 2 of the seed 004 reproduction's Q2 seed 4013 at ±2 mm (fb3e646: a stage-2
+    force-limit stop): the constrained state holds a hull tip across its hole's mouth.
+    Returns (the simulator's outcome or None when stage 3 was reached, the press's fastest
+    translation along any axis within the slow zone [m/s], the slow zone's speed limit [m/s])."""
+    from multipih.experiment.pipeline import _sim, make_strategy
+    from multipih.scenario import TruthSpread, draw_scenario
+    from multipih.strategy import Stage
+
+    sim = _sim("Q2", "ur5e")
+    spread = TruthSpread(offset_mm=2.0, rot_x_deg=2.0, rot_z_deg=2.0, tilt_deg=10.0)
+    scn = draw_scenario(sim.peg_set, np.random.default_rng(4013), spread)
+    st = make_strategy(sim, seed=4013, belief=scn.belief)
+    st.config = replace(st.config, **config)  # type: ignore[arg-type]
+    obs = sim.reset(seed=4013, deviation=scn.truth)
+    st.reset(obs)
+    z_h = sim.info.T_world_h[:3, 2]
+    fastest = 0.0
+    while not sim.done and st.stage is not Stage.STAGE3:
+        cmd = st.step(obs)
+        if st.substate == "settle" and isinstance(cmd, PoseIncrement):
+            above = float(z_h @ obs.T_world_pbar[:3, 3]) - st._h_declared_m
+            if above <= st.config.probe_slow_zone_m:
+                v = float(np.abs(cmd.delta_pbar[:3]).max()) / st.config.dt_s  # per axis
+                fastest = max(fastest, v)
+        obs = sim.step(cmd)
+    return (sim.outcome if sim.done else None), fastest, st.config.probe_contact_vel_m_s
+
+
+def test_the_press_comes_back_slowly_onto_a_tip_across_its_holes_mouth() -> None:
+    """The stage-2 press's last stretch to the constrained state is at
+    ``probe_contact_vel_m_s``: the trial reaches stage 3. At the approach's 2 mm/s all the way
+    (the code before the fix) the same trial wedges past the force limit in stage 2."""
+    outcome, fastest, limit = _stage2_of_the_q2_wedge()
+    assert outcome is None, outcome
+    assert 0.0 < fastest <= limit + 1e-12
+    outcome, _, _ = _stage2_of_the_q2_wedge(probe_contact_vel_m_s=0.002)
+    assert outcome is not None and outcome.kind.value == "force_limit", outcome
+
+
+def test_the_press_speeds_are_checked() -> None:
+    with pytest.raises(ConfigError, match="probe_contact_vel_m_s"):
+        StrategyConfig(probe_contact_vel_m_s=0.0)
+    with pytest.raises(ConfigError, match="probe_slow_zone_m"):
+        StrategyConfig(probe_slow_zone_m=-1e-4)
