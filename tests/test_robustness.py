@@ -340,7 +340,9 @@ def test_stage3_on_trial_at_a_catch_takes_a_wedging_plate_in() -> None:
     assert ctrl.config.catch_trial_s == pytest.approx(3 * 3e-4 / 1e-3)
     row = baselines.run_baseline(sim, ctrl, truth, 4005)
     assert row["success"] and ctrl.candidate == 0, row["failure_reason"]
-    without = UprightStrategy(dataclasses.replace(ctrl.config, catch_trial_s=None), ctrl.prior)
+    without = UprightStrategy(
+        dataclasses.replace(ctrl.config, catch_trial_s=None, start_in_m=None), ctrl.prior
+    )
     row = baselines.run_baseline(sim, without, truth, 4005)
     assert row["status"] == "force_limit"
     with pytest.raises(ConfigError, match="catch_trial_s"):
@@ -359,3 +361,28 @@ def test_a_catch_stage3_cannot_take_in_goes_back_and_the_search_goes_on() -> Non
     assert row["success"], row["failure_reason"]
     assert ctrl.catch_trials >= 1 and ctrl.candidate == 2
     assert row["catches_missed"] >= ctrl.catch_trials  # the search resumed after each
+
+
+def test_pegs_starting_in_at_contact_are_a_catch_for_stage3() -> None:
+    # THT4 rot7 trial 10 (the plate turned 3.44°): at the second yaw candidate (+1.49°) the
+    # leads start in as they touch, before the search sees a catch or a drop, and the search's
+    # in-plane admittance swings between the walls onto the simulator's 50 N limit in 0.12 s.
+    # 0.03 mm below the first contact is a catch (start_in_m): stage 3 takes them in.
+    import dataclasses
+
+    from multipih.control.upright import UprightStrategy
+
+    sim = baselines.baseline_sim("THT4", "ur5e")
+    hole = robustness.paired_hole_pose(load_set("THT4"), "rot7", 4010, 10.0)
+    truth = baselines.start_above(sim.peg_set, hole)
+    ctrl = robustness.make_upright(sim, position_tol_mm=0.0, yaw_tol_deg=7.0)
+    assert ctrl.config.start_in_m == pytest.approx(0.1 * ctrl.config.search.drop_m)
+    row = baselines.run_baseline(sim, ctrl, truth, 4010)
+    assert row["success"] and ctrl.candidate == 1, row["failure_reason"]
+    without = UprightStrategy(dataclasses.replace(ctrl.config, start_in_m=None), ctrl.prior)
+    row = baselines.run_baseline(sim, without, truth, 4010)
+    assert not row["success"] and without.candidate == 1
+    with pytest.raises(ConfigError, match="start_in_m"):
+        UprightConfig(start_in_m=1e-3)  # deeper than the drop
+    with pytest.raises(ConfigError, match="needs catch_trial_s"):
+        UprightConfig(start_in_m=1e-5)

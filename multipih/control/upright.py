@@ -81,6 +81,11 @@ class UprightConfig:
             waiting for a drop), on trial: if within this time the pegs have not gone the
             search's ``drop_m`` deeper than at the catch, the part goes back to where it was
             caught and the search goes on [s]; None: stage 3 only from the drop.
+        start_in_m: a catch is also the pegs *starting in*: the measured height this far
+            below the height of the search's first contact (before the search would see a
+            catch or a drop: leads that line up at contact go in while the search's in-plane
+            admittance swings between the hole walls, docs/robustness.md) [m]; None: off.
+            Needs ``catch_trial_s``.
     """
 
     search: BaselineConfig = field(default_factory=BaselineConfig)
@@ -92,6 +97,7 @@ class UprightConfig:
         default_factory=lambda: MotionLimits(v_lin=0.01, a_lin=0.1, j_lin=1.0, v_rot=0.2)
     )
     catch_trial_s: float | None = None
+    start_in_m: float | None = None
 
     def __post_init__(self) -> None:
         offsets = tuple(float(v) for v in self.yaw_offsets_rad)
@@ -111,6 +117,15 @@ class UprightConfig:
             raise ConfigError(
                 f"catch_trial_s: expected a time > 0 [s] or None, got {self.catch_trial_s!r}"
             )
+        if self.start_in_m is not None and not (
+            math.isfinite(self.start_in_m) and 0.0 < self.start_in_m < self.search.drop_m
+        ):
+            raise ConfigError(
+                f"start_in_m: expected a depth in (0, search.drop_m = {self.search.drop_m}) [m] "
+                f"or None, got {self.start_in_m!r}"
+            )
+        if self.start_in_m is not None and self.catch_trial_s is None:
+            raise ConfigError("start_in_m: needs catch_trial_s (the trial it starts)")
         if not isinstance(self.search, BaselineConfig):
             raise ConfigError(f"search: expected BaselineConfig, got {type(self.search).__name__}")
         if self.search.method != "spiral":
@@ -222,6 +237,7 @@ class UprightStrategy(Controller):
         self._tried_at: list[np.ndarray] = []
         self.candidate = 0
         self.catch_trials = 0
+        self._h_contact: float | None = None
 
     def reset(self, obs: Observation) -> None:
         self.search.reset(obs)
@@ -240,6 +256,7 @@ class UprightStrategy(Controller):
         self._tried_at = []  # where trials found nothing (O_p̄, world)
         self.candidate = 0  # the index of the yaw candidate searched now
         self.catch_trials = 0  # stage 3 trials at a catch that went back to the search
+        self._h_contact = None  # the height at this search's first contact
         self._search_s_before = 0.0
         self._catches_before = 0
         self._search_f_before = 0.0
@@ -332,6 +349,16 @@ class UprightStrategy(Controller):
         p = np.asarray(obs.T_world_pbar, dtype=float)[:3, 3]
         return all(float(np.linalg.norm(p - q)) > self.search.pitch_m for q in self._tried_at)
 
+    def _starting_in(self, obs: Observation) -> bool:
+        """The pegs are going in before the search saw a catch or a drop (``start_in_m``)."""
+        d = self.config.start_in_m
+        if d is None or self._h_contact is None:
+            return False
+        status = self.search.status
+        if status not in (BaselineStatus.SEARCH, BaselineStatus.CAUGHT):
+            return False
+        return self._h_contact - self.search.height_m(obs) > d
+
     def _back_to_catch(self, obs: Observation, T_catch: np.ndarray) -> Command:
         """Stage 3's trial at a catch found nothing: up ``retreat_m``, back over the pose of
         the catch and down to it; the search then goes on from its catch."""
@@ -360,6 +387,7 @@ class UprightStrategy(Controller):
             else:
                 self.search.reset(obs)  # a fresh spiral (and budget) around the turned start
                 self._t0 = float(obs.t_s)
+                self._h_contact = None
         if not self.inserting:
             cmd = self.search.step(obs)
             status = self.search.status
@@ -373,7 +401,9 @@ class UprightStrategy(Controller):
                 self.candidate += 1
                 self._moves = self._turn_to_next(obs)
                 return next(self._moves)
-            if status is BaselineStatus.CAUGHT and self._may_trial(obs):
+            if self._h_contact is None and self.search.t_contact_s is not None:
+                self._h_contact = self.search.height_m(obs)
+            if (status is BaselineStatus.CAUGHT or self._starting_in(obs)) and self._may_trial(obs):
                 # stage 3 on trial from the catch (the search is not stepped meanwhile)
                 h = self.search.height_m(obs)
                 self._trial = (float(obs.t_s), h, np.array(obs.T_world_pbar, dtype=float))

@@ -234,13 +234,20 @@ def make_upright(sim: Sim, *, position_tol_mm: float, yaw_tol_deg: float = 0.0) 
     # stage 3's trial at a catch: the search's drop at stage 3's guarded approach speed, thrice
     trial_s = CATCH_TRIAL_MARGIN * base.config.drop_m / ins.approach_vz
     cfg = UprightConfig(
-        search=base.config, insertion=ins, yaw_offsets_rad=offsets, catch_trial_s=trial_s
+        search=base.config,
+        insertion=ins,
+        yaw_offsets_rad=offsets,
+        catch_trial_s=trial_s,
+        start_in_m=START_IN_FRACTION * base.config.drop_m,
     )
     return UprightStrategy(cfg, base.prior)
 
 
 #: stage 3's trial at a catch lasts this many times the drop's time at the approach speed
 CATCH_TRIAL_MARGIN = 3.0
+#: the pegs starting in (a catch by height): this fraction of the search's drop below its
+#: first contact (0.03 mm of 0.3 mm: ~15 × the in-contact height's ±2 µm)
+START_IN_FRACTION = 0.1
 
 
 for _name, _label, _paper in (
