@@ -20,7 +20,6 @@ argument.
 from __future__ import annotations
 
 import sys
-import time
 from pathlib import Path
 
 import numpy as np
@@ -28,9 +27,9 @@ import numpy as np
 from multipih.geometry.transforms import roty, so3_log
 from multipih.monitoring import HOLE_INVARIANT_SIGNALS
 from multipih.monitoring.dataset import per_state_sample, split_by_episode
-from multipih.monitoring.gmm import GMMMonitor
 
-SEED = 3000
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from monitor_signal_subsets import SEED, score
 
 
 def tilts_deg(T_h_frames: np.ndarray, theta_rad: np.ndarray | None) -> np.ndarray:
@@ -64,17 +63,12 @@ def main(folder: Path, sets: list[str]) -> None:
         for name in vs[0]:
             X_tr = np.concatenate([vs[i][name] for i in tr_idx])
             X_te = np.concatenate([vs[i][name] for i in te_idx])
-            t0 = time.perf_counter()
-            mon = GMMMonitor(
-                "joint", k_range=range(1, 7), seed=SEED, signals=HOLE_INVARIANT_SIGNALS
-            )
-            mon.fit(X_tr[tr], y_tr[tr])
-            csr = float(np.mean(mon.predict(X_te[te]) == y_te[te]))
-            steps = float(np.mean(mon.predict(X_te) == y_te))
-            print(
-                f"{s} ({len(eps)} episodes) | {name:24s} | CSR {100 * csr:5.1f} % | every "
-                f"held-out sample {100 * steps:5.1f} % | fit {time.perf_counter() - t0:5.1f} s",
-                flush=True,
+            score(
+                f"{s} ({len(eps)} episodes) | {name:24s}",
+                HOLE_INVARIANT_SIGNALS,
+                (X_tr[tr], y_tr[tr]),
+                (X_te, y_te),
+                te,
             )
 
 

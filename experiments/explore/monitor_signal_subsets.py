@@ -47,16 +47,29 @@ def main(sets: list[str]) -> None:
         tr = per_state_sample(y_tr, 2000, SEED)
         te = per_state_sample(y_te, 250, SEED + 1)
         for name, names in SUBSETS.items():
-            t0 = time.perf_counter()
-            mon = GMMMonitor("joint", k_range=range(1, 7), seed=SEED, signals=names)
-            mon.fit(X_tr[tr], y_tr[tr])
-            csr = float(np.mean(mon.predict(X_te[te]) == y_te[te]))
-            steps = float(np.mean(mon.predict(X_te) == y_te))
-            print(
-                f"{s} | {name:20s} | CSR {100 * csr:5.1f} % | every held-out step "
-                f"{100 * steps:5.1f} % | fit {time.perf_counter() - t0:5.1f} s",
-                flush=True,
-            )
+            score(f"{s} | {name:20s}", names, (X_tr[tr], y_tr[tr]), (X_te, y_te), te)
+
+
+def score(
+    label: str,
+    names: tuple[str, ...],
+    train: tuple[np.ndarray, np.ndarray],
+    held_out: tuple[np.ndarray, np.ndarray],
+    te: np.ndarray,
+) -> None:
+    """Fit the joint EM-GMM on ``names`` and print its CSR on the held-out samples ``te`` and
+    on every held-out sample."""
+    X_te, y_te = held_out
+    t0 = time.perf_counter()
+    mon = GMMMonitor("joint", k_range=range(1, 7), seed=SEED, signals=names)
+    mon.fit(*train)
+    csr = float(np.mean(mon.predict(X_te[te]) == y_te[te]))
+    steps = float(np.mean(mon.predict(X_te) == y_te))
+    print(
+        f"{label} | CSR {100 * csr:5.1f} % | every held-out step "
+        f"{100 * steps:5.1f} % | fit {time.perf_counter() - t0:5.1f} s",
+        flush=True,
+    )
 
 
 if __name__ == "__main__":
