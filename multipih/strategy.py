@@ -618,6 +618,12 @@ class ThreeStageStrategy(Controller):
                 self._R_pbar_phat = R_world_pbar.T @ self._T_world_hhat[:3, :3]
                 self._stage3.reset(self._in_phat(obs))
                 self._stage3_started = True
+                if (
+                    self.monitor is not None
+                    and self.monitor.needs_grasp_tilt
+                    and self.theta_hat_rad is not None
+                ):
+                    self.monitor.set_grasp_tilt(self.theta_hat_rad)  # its believed frame
             obs_phat = self._in_phat(obs)
             if self._completion is not None and self._completion.update(
                 obs, float(obs_phat.wrench_pbar[2])

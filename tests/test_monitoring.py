@@ -210,6 +210,18 @@ def test_labelled_episode_round_trip_and_damage(tmp_path: Path) -> None:
     (tmp_path / "bad.npz").write_bytes(b"\x00" * 10)
     with pytest.raises(DataFormatError, match=r"bad\.npz: damaged or not a monitoring episode"):
         LabelledEpisode.load(tmp_path / "bad.npz")
+    assert back.theta_belief_rad is None
+    with pytest.raises(DataFormatError, match="format version 1"):
+        back.in_frame("believed")
+    # format 2: the believed grasp tilt per step, and the tilts in the believed frame
+    th = np.linspace(0.6, 0.7, 40)
+    ep2 = LabelledEpisode(**{**ep.__dict__, "theta_belief_rad": th})
+    back2 = LabelledEpisode.load(ep2.save(tmp_path / "e2.npz"))
+    np.testing.assert_allclose(back2.theta_belief_rad, th)
+    np.testing.assert_allclose(back2.in_frame("believed")[:, :9], back2.X[:, :9])
+    assert not np.allclose(back2.in_frame("believed")[:, 10], back2.X[:, 10])
+    with pytest.raises(ConfigError, match="frame"):
+        back2.in_frame("tool")
 
 
 @pytest.mark.parametrize("variant", ["joint", "per_signal"])

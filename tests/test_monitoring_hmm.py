@@ -93,8 +93,9 @@ def test_hmm_recogniser_classifies_and_round_trips(init: str, tmp_path: Path) ->
         HMMRecogniser(8, init="random")
 
 
-def _fake_episodes(n: int = 6) -> list:
-    """Episodes of three phases whose wrench differs in level and in its oscillation."""
+def _fake_episodes(n: int = 6, theta: bool = False) -> list:
+    """Episodes of three phases whose wrench differs in level and in its oscillation (with
+    ``theta``: a believed grasp tilt per step, 0.7 rad then 0.6 rad from the middle on)."""
     from multipih.monitoring import N_SIGNALS
     from multipih.monitoring.dataset import LabelledEpisode
 
@@ -119,6 +120,9 @@ def _fake_episodes(n: int = 6) -> list:
                 set_name="fake",
                 seed=e,
                 success=True,
+                theta_belief_rad=(
+                    np.where(np.arange(len(X)) < len(X) // 2, 0.7, 0.6) if theta else None
+                ),
             )
         )
     return eps
@@ -144,16 +148,41 @@ def test_the_experiment_scores_every_monitor_on_held_out_episodes(tmp_path) -> N
     assert on["raw"]["agreement"] > 0.9 and on["filtered"]["agreement"] > 0.9
     assert set(on["filtered"]["per_state"]) == {"free", "constrained", "aligned"}
     assert on["monitor"] == "gmm_joint_hole"
+    # episodes without the believed grasp tilt (format 1): the believed-frame monitor is not
+    # scored, and says why
     assert set(r["online_by_method"]) == {"gmm_joint_hole", "gmm_joint"}
+    assert "format version 1" in r["skipped"]["gmm_joint_believed"]
     saved = GMMMonitor.load(tmp_path / "m.npz")  # the in-loop one: without x, y, r_z
     assert list(saved.states_) == [0, 2, 4]
     assert saved.signals is not None and "x_mm" not in saved.signals
-    assert set(r["methods"]) == set(METHODS)
+    assert set(r["methods"]) == set(METHODS) - {"gmm_joint_believed"}
     assert r["methods"]["gmm_joint"]["csr_episode"] > 0.9
     assert sum(map(sum, r["methods"]["gmm_joint"]["confusion"])) == 150  # 50 per state
     h = evaluate_hmm(eps, test_fraction=0.34, seed=0, sizes=(8, 4096), seq_len=3)
     assert h["8"]["ed"]["csr"] > 0.8 and h["8"]["lr"]["test_sequences"] > 0
     assert "error" in h["4096"]  # more codewords than training windows: said, not crashed
+
+
+def test_the_believed_frame_monitor_is_scored_on_episodes_with_the_grasp_tilt() -> None:
+    from multipih.experiment.monitoring import METHODS, evaluate_set
+
+    r = evaluate_set(
+        _fake_episodes(theta=True),
+        test_fraction=0.34,
+        train_per_state=150,
+        test_per_state=50,
+        seed=0,
+    )
+    assert set(r["methods"]) == set(METHODS) and "skipped" not in r
+    assert set(r["online_by_method"]) == {"gmm_joint_hole", "gmm_joint_believed", "gmm_joint"}
+    assert r["online"]["monitor"] == "gmm_joint_believed"  # the in-loop one when it is scored
+    assert r["methods"]["gmm_joint_believed"]["csr_episode"] > 0.9
+    # the other monitors see the same arrays as without the tilt
+    r0 = evaluate_set(
+        _fake_episodes(), test_fraction=0.34, train_per_state=150, test_per_state=50, seed=0
+    )
+    for m in r0["methods"]:
+        assert r["methods"][m]["csr_episode"] == r0["methods"][m]["csr_episode"], m
 
 
 def test_the_monitoring_cli_refuses_bad_arguments(capsys) -> None:

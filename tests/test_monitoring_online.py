@@ -10,6 +10,7 @@ import pytest
 from scipy.spatial.transform import Rotation
 
 from multipih.exceptions import ConfigError, DataFormatError
+from multipih.geometry import load_set
 from multipih.monitoring import N_SIGNALS, ContactState, GMMMonitor, signals
 from multipih.monitoring.online import OnlineMonitor, OnlineMonitorConfig
 from multipih.sim.types import Observation
@@ -153,3 +154,69 @@ def test_the_pipeline_refuses_a_missing_monitor(tmp_path: Path, capsys) -> None:
     )
     assert code == 2
     assert "--monitor: expected a monitor file (.npz) or 'packaged'" in capsys.readouterr().err
+
+
+def test_the_believed_frame_turns_the_tilts_by_the_believed_grasp() -> None:
+    """T_p̄ R_y(θ_b): from an observation, and the same from recorded signals; the wrench and
+    the position are unchanged, and θ_b = 0 is {p̄} itself."""
+    from multipih.monitoring import in_believed_frame
+
+    rng = np.random.default_rng(2)
+    X = rng.normal(size=(5, N_SIGNALS))
+    X[:, 9:] = rng.uniform(-30.0, 30.0, size=(5, 3))
+    th = np.radians([-40.0, -10.0, 0.0, 12.0, 35.0])
+    B = in_believed_frame(X, th)
+    for x, b, t in zip(X, B, th, strict=True):
+        np.testing.assert_allclose(signals(_obs(x), np.eye(4), float(t)), b, atol=1e-9)
+        R = Rotation.from_rotvec(np.radians(x[9:])) * Rotation.from_rotvec([0.0, t, 0.0])
+        np.testing.assert_allclose(np.radians(b[9:]), R.as_rotvec(), atol=1e-9)
+    np.testing.assert_array_equal(B[:, :9], X[:, :9])
+    np.testing.assert_allclose(in_believed_frame(X, np.zeros(5)), X, atol=1e-9)
+    with pytest.raises(ConfigError, match="theta_belief_rad"):
+        in_believed_frame(X, th[:3])
+
+
+def test_a_believed_frame_monitor_needs_the_grasp_tilt(tmp_path: Path) -> None:
+    X, y = _blobs()
+    m = GMMMonitor("joint", k_range=range(1, 3), frame="believed").fit(X, y)
+    back = GMMMonitor.load(m.save(tmp_path / "b.npz"))
+    assert back.frame == "believed"
+    mon = OnlineMonitor(back, np.eye(4), OnlineMonitorConfig(dwell_s=None))
+    assert mon.needs_grasp_tilt
+    x = X[0]
+    with pytest.raises(ConfigError, match="set_grasp_tilt"):
+        mon.update(_obs(x))
+    mon.set_grasp_tilt(0.0)
+    assert int(mon.update(_obs(x)).state) == int(back.predict(x[None, :])[0])
+    mon.reset()  # a new episode: the tilt is asked for again
+    with pytest.raises(ConfigError, match="set_grasp_tilt"):
+        mon.update(_obs(x))
+    with pytest.raises(ConfigError, match="frame"):
+        GMMMonitor("joint", frame="tool")
+    with pytest.raises(ConfigError, match="theta_rad"):
+        mon.set_grasp_tilt(float("nan"))
+    # a file written before the frame was kept is the {p̄} frame
+    assert (
+        GMMMonitor.load(
+            GMMMonitor("joint", k_range=range(1, 3)).fit(X, y).save(tmp_path / "p.npz")
+        ).frame
+        == "pbar"
+    )
+
+
+def test_a_recorded_episode_keeps_the_grasp_tilt_the_cell_believed() -> None:
+    """``record_episode``: θ₀ until stage 2's estimate, θ̂ after it (one honest Q1 episode)."""
+    import math
+
+    from multipih.experiment.monitoring import record_episode
+    from multipih.scenario import draw_scenario
+
+    ep = record_episode("Q1", 3000, every=25)
+    scn = draw_scenario(load_set("Q1"), np.random.default_rng(3000))
+    th = ep.theta_belief_rad
+    assert th is not None and th.shape == ep.y.shape
+    theta0 = math.radians(scn.belief.grasp_tilt_deg)
+    assert th[0] == theta0 and np.all(th[ep.stage == 0] == theta0)
+    after = th[ep.stage == 2]  # stage 3: the estimate's
+    assert after.size and np.all(after == after[0]) and after[0] != theta0
+    assert abs(after[0] - scn.truth.grasp_tilt_rad) < math.radians(2.0)

@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import argparse
 import csv
+import math
 import time
 from pathlib import Path
 from typing import Any
@@ -70,9 +71,10 @@ PAPER = {
     "SGB": ("67.5 / 68.7", "77.2"),
     "CFC": ("30.8 / 32.5", "0.001"),
 }
-METHODS = ("gmm_joint_hole", "gmm_joint", "gmm_per_signal", "fuzzy", "sgb")
+METHODS = ("gmm_joint_hole", "gmm_joint_believed", "gmm_joint", "gmm_per_signal", "fuzzy", "sgb")
 LABELS = {
     "gmm_joint_hole": "EM-GMM, joint, without the hole-pose signals x, y, r_z (ours)",
+    "gmm_joint_believed": "EM-GMM, joint, the same signals, tilts in the believed peg frame (ours)",
     "gmm_joint": "EM-GMM, joint full covariance, all twelve signals (ours)",
     "gmm_per_signal": "EM-GMM, per signal, 3 components (seed 000)",
     "fuzzy": "conventional fuzzy classifier (CFC)",
@@ -80,16 +82,21 @@ LABELS = {
 }
 PAPER_ROW = {
     "gmm_joint_hole": "EM-GMM",
+    "gmm_joint_believed": "EM-GMM",
     "gmm_joint": "EM-GMM",
     "gmm_per_signal": "EM-GMM",
     "fuzzy": "CFC",
     "sgb": "SGB",
 }
-#: the monitor run in the loop and saved (``monitor_<set>.npz``): chosen for its signals (they
-#: do not carry the episode's hole-pose error, ``HOLE_INVARIANT_SIGNALS``), not by its score;
-#: both joint variants are also scored in the loop
-IN_LOOP = "gmm_joint_hole"
-ONLINE_SCORED = ("gmm_joint_hole", "gmm_joint")
+#: the monitor run in the loop and saved (``monitor_<set>.npz``), the first of these scored:
+#: chosen for its signals, not by its score — they do not carry the episode's hole-pose error
+#: (``HOLE_INVARIANT_SIGNALS``), and in the believed peg frame its tilts carry the grasp tilt to
+#: stage 2's accuracy instead of the belief's ±10° (episodes recorded before θ_b was kept give
+#: the {p̄}-frame one); every joint variant is also scored in the loop
+IN_LOOP_ORDER = ("gmm_joint_believed", "gmm_joint_hole")
+ONLINE_SCORED = ("gmm_joint_hole", "gmm_joint_believed", "gmm_joint")
+#: the frame of each method's tilts (``"pbar"`` unless named: as recorded)
+FRAMES = {"gmm_joint_believed": "believed"}
 _STAGES = {"stage1": 0, "stage2": 1, "stage3": 2}
 OUTPUTS = (
     "results.jsonl",
@@ -118,7 +125,8 @@ def record_episode(
     scn = draw_scenario(ps, np.random.default_rng(seed))
     strategy = make_strategy(sim, seed=seed, belief=scn.belief)
     T_h = sim.info.T_world_h  # the nominal hole frame: what the cell knows
-    X, y, t, st = [], [], [], []
+    theta0 = math.radians(scn.belief.grasp_tilt_deg)
+    X, y, t, st, th = [], [], [], [], []
     k = 0
 
     def sample(obs: Observation, st_: Any) -> None:
@@ -130,6 +138,8 @@ def record_episode(
         y.append(int(label_state(sim.ground_truth(with_contacts=True), ps, rules)))
         t.append(obs.t_s)
         st.append(_STAGES.get(st_.stage.value, 3))
+        # the grasp tilt the cell believes now: θ₀, then stage 2's θ̂
+        th.append(theta0 if st_.theta_hat_rad is None else st_.theta_hat_rad)
 
     # the pipeline's own episode loop (it ends on the strategy's claim or abort)
     run_episode(sim, strategy, seed=seed, deviation=scn.truth, record=False, on_step=sample)
@@ -141,6 +151,7 @@ def record_episode(
         set_name=set_name,
         seed=int(seed),
         success=bool(sim.outcome.success),
+        theta_belief_rad=np.asarray(th, dtype=float),
     )
 
 
@@ -220,8 +231,12 @@ class InLoopScore:
     its wall time is taken; every ``every``-th step its state is compared with the true label
     (the simulator's, for scoring only) and with the strategy's stage (:data:`STAGE_STATES`)."""
 
-    def __init__(self, sim: Any, monitor: Any, every: int = 5) -> None:
+    def __init__(
+        self, sim: Any, monitor: Any, every: int = 5, theta0_rad: float | None = None
+    ) -> None:
         self.sim, self.monitor, self.every = sim, monitor, int(every)
+        # a believed-frame monitor's grasp tilt before stage 2's estimate: the belief θ₀
+        self.theta0_rad = theta0_rad
         self.k = 0
         self.us: list[float] = []
         self.scored = self.agree = self.conflict = 0
@@ -231,6 +246,11 @@ class InLoopScore:
         self.probas: list[np.ndarray] = []
 
     def __call__(self, obs: Observation, strategy: Any) -> None:
+        if getattr(self.monitor, "needs_grasp_tilt", False):
+            theta = strategy.theta_hat_rad
+            theta = self.theta0_rad if theta is None else theta
+            if theta is not None:
+                self.monitor.set_grasp_tilt(theta)
         t0 = time.perf_counter()
         reading = self.monitor.update(obs)
         self.us.append((time.perf_counter() - t0) * 1e6)
@@ -278,8 +298,14 @@ class InLoopScore:
 
 
 def _make(method: str, seed: int) -> Any:
-    if method == "gmm_joint_hole":
-        return GMMMonitor("joint", k_range=range(1, 7), seed=seed, signals=HOLE_INVARIANT_SIGNALS)
+    if method in ("gmm_joint_hole", "gmm_joint_believed"):
+        return GMMMonitor(
+            "joint",
+            k_range=range(1, 7),
+            seed=seed,
+            signals=HOLE_INVARIANT_SIGNALS,
+            frame=FRAMES.get(method, "pbar"),
+        )
     if method == "gmm_joint":
         return GMMMonitor("joint", k_range=range(1, 7), seed=seed)
     if method == "gmm_per_signal":
@@ -307,6 +333,7 @@ def _counts(y: np.ndarray) -> dict[str, int]:
 def evaluate_online(
     model: GMMMonitor, episodes: list[LabelledEpisode], dt_s: float
 ) -> dict[str, Any]:
+    # (the signals in the model's frame: recorded, or the believed frame from each step's θ_b)
     """The monitor as it runs in the loop (:class:`~multipih.monitoring.online.OnlineMonitor`),
     over every recorded step of whole episodes, per-sample (``raw``) and with the forward filter
     (``filtered``, the default ``dwell_s``): the fraction of steps whose state is the true one,
@@ -321,8 +348,9 @@ def evaluate_online(
         pred, true, stage = [], [], []
         for e in episodes:
             mon = OnlineMonitor(model, np.eye(4), cfg)  # recorded signals: no frame needed
+            X = e.in_frame(model.frame)
             pred.append(
-                [int(mon.update_signals(x, t).state) for x, t in zip(e.X, e.t_s, strict=True)]
+                [int(mon.update_signals(x, t).state) for x, t in zip(X, e.t_s, strict=True)]
             )
             true.append(e.y)
             stage.append(e.stage)
@@ -354,19 +382,31 @@ def evaluate_set(
     EM-GMM is also run as the in-loop monitor over the whole held-out episodes
     (:func:`evaluate_online`) and, with ``save_monitor``, saved there (plain arrays)."""
     tr_idx, te_idx = split_by_episode(len(episodes), test_fraction, seed)
-    X_tr_all = np.concatenate([episodes[i].X for i in tr_idx])
     y_tr_all = np.concatenate([episodes[i].y for i in tr_idx])
-    X_te_all = np.concatenate([episodes[i].X for i in te_idx])
     y_te_all = np.concatenate([episodes[i].y for i in te_idx])
     tr = per_state_sample(y_tr_all, train_per_state, seed)
     te = per_state_sample(y_te_all, test_per_state, seed + 1)
-    X_tr, y_tr, X_te, y_te = X_tr_all[tr], y_tr_all[tr], X_te_all[te], y_te_all[te]
+    y_tr, y_te = y_tr_all[tr], y_te_all[te]
     # the leaky comparison: every episode's samples in both halves
-    X_all = np.concatenate([e.X for e in episodes])
     y_all = np.concatenate([e.y for e in episodes])
     s_tr, s_te = split_by_sample(y_all.shape[0], test_fraction, seed)
     s_tr = s_tr[per_state_sample(y_all[s_tr], train_per_state, seed)]
     s_te = s_te[per_state_sample(y_all[s_te], test_per_state, seed + 1)]
+    recorded_theta = all(e.theta_belief_rad is not None for e in episodes)
+    frames: dict[str, dict[str, np.ndarray]] = {}
+
+    def arrays(frame: str) -> dict[str, np.ndarray]:
+        """The training, test and leaky arrays of the signals in ``frame`` (once per frame)."""
+        if frame not in frames:
+            Xs = [e.in_frame(frame) for e in episodes]
+            X_all = np.concatenate(Xs)
+            frames[frame] = {
+                "tr": np.concatenate([Xs[i] for i in tr_idx])[tr],
+                "te": np.concatenate([Xs[i] for i in te_idx])[te],
+                "all": X_all,
+            }
+        return frames[frame]
+
     out: dict[str, Any] = {
         "train_episodes": [int(episodes[i].seed) for i in tr_idx],
         "test_episodes": [int(episodes[i].seed) for i in te_idx],
@@ -378,6 +418,14 @@ def evaluate_set(
     }
     n_states = len(STATE_NAMES)
     for m in METHODS:
+        frame = FRAMES.get(m, "pbar")
+        if frame == "believed" and not recorded_theta:
+            out.setdefault("skipped", {})[m] = (
+                "the episodes were recorded without the believed grasp tilt (format version 1)"
+            )
+            continue
+        A = arrays(frame)
+        X_tr, X_te, X_all = A["tr"], A["te"], A["all"]
         t0 = time.perf_counter()
         model = _make(m, seed).fit(X_tr, y_tr)
         fit_s = time.perf_counter() - t0
@@ -399,7 +447,7 @@ def evaluate_set(
         if m in ONLINE_SCORED:
             online = evaluate_online(model, [episodes[i] for i in te_idx], 0.002 * every)
             out.setdefault("online_by_method", {})[m] = online
-            if m == IN_LOOP:
+            if m == next(k for k in IN_LOOP_ORDER if k in out["methods"]):
                 out["online"] = {**online, "monitor": m}
                 if save_monitor is not None:
                     model.save(save_monitor)
@@ -532,12 +580,13 @@ def write_tables(out: Path, summary: dict[str, Any]) -> None:
         if o
     ]
     if on:
+        saved = sorted({str(e["online"]["monitor"]) for k, e in summary.items() if k[0] != "_"})
         lines += [
             "",
             "The joint EM-GMMs as the in-loop monitor (`multipih.monitoring.online`), over every "
             "recorded step of the whole held-out episodes (no per-state sampling: the states in "
-            f"the proportions an episode has them); `{IN_LOOP}` is the one saved and run in the "
-            "loop:",
+            f"the proportions an episode has them); `{'`, `'.join(saved)}` is the one saved and "
+            "run in the loop:",
             "",
             "| set | monitor | steps | per-sample | forward filter | worst state, filtered |",
             "|---|---|---|---|---|---|",
@@ -551,6 +600,15 @@ def write_tables(out: Path, summary: dict[str, Any]) -> None:
                 f"(dwell {f['dwell_s']} s) | "
                 + (f"{worst[0]} {100 * worst[1]:.1f} % |" if worst else "— |")
             )
+    skipped = [
+        (s, m, why)
+        for s, e in summary.items()
+        if not s.startswith("_")
+        for m, why in (e.get("skipped") or {}).items()
+    ]
+    if skipped:
+        lines += ["", "Not scored:", ""]
+        lines += [f"- {s}, {LABELS[m]}: {why}" for s, m, why in skipped]
     text = "\n".join(lines) + "\n"
     (out / "monitoring.md").write_text(text, encoding="utf-8")
     hl = [
@@ -701,12 +759,14 @@ def run(args: argparse.Namespace) -> int:
         summary[s]["hmm"] = evaluate_hmm(
             eps, test_fraction=args.test_fraction, seed=args.seed, seq_len=args.hmm_seq
         )
-        conf = np.asarray(summary[s]["methods"][IN_LOOP]["confusion"])
+        in_loop = summary[s]["online"]["monitor"]
+        conf = np.asarray(summary[s]["methods"][in_loop]["confusion"])
+        frame = "tilts in the believed peg frame" if in_loop == "gmm_joint_believed" else "{p̄}"
         _confusion_png(
             out / f"confusion_{s}.png",
             conf,
-            f"{s}: joint EM-GMM without x, y, r_z on {len(summary[s]['test_episodes'])} "
-            "held-out episodes",
+            f"{s}: joint EM-GMM without x, y, r_z ({frame}) on "
+            f"{len(summary[s]['test_episodes'])} held-out episodes",
         )
     summary["_run"] = {
         "revision": git_revision(),

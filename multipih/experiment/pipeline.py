@@ -363,7 +363,7 @@ def pipeline_trial(spec: dict[str, Any]) -> dict[str, Any]:
     declarations: list[dict[str, Any]] = []
     criteria = Stage1Criteria()
 
-    score = _in_loop_monitor(sim, spec.get("monitor"))
+    score = _in_loop_monitor(sim, spec.get("monitor"), math.radians(scn.belief.grasp_tilt_deg))
 
     def on_step(obs: Observation, st: ThreeStageStrategy) -> None:
         if score is not None:
@@ -419,14 +419,15 @@ def _nominal_part(spec: dict[str, Any]) -> PegHoleSet:
     return part
 
 
-def _in_loop_monitor(sim: Sim, monitor: str | None) -> Any:
+def _in_loop_monitor(sim: Sim, monitor: str | None, theta0_rad: float | None = None) -> Any:
     """``--monitor``: the in-loop contact-state monitor and its scorer, or None. ``monitor`` is
-    a monitor file, or ``"packaged"`` for the set's packaged one."""
+    a monitor file, or ``"packaged"`` for the set's packaged one; ``theta0_rad``: the belief's
+    grasp tilt (a believed-frame monitor's until stage 2's estimate)."""
     if not monitor:
         return None
     from multipih.experiment.monitoring import InLoopScore
 
-    return InLoopScore(sim, _monitor_for(sim, monitor))
+    return InLoopScore(sim, _monitor_for(sim, monitor), theta0_rad=theta0_rad)
 
 
 def _monitor_for(sim: Sim, monitor: str | None) -> Any:

@@ -4,8 +4,10 @@ EM-GMM monitor and its baselines (issue: contact-state monitoring)."""
 from multipih.monitoring.features import (
     HOLE_INVARIANT_SIGNALS,
     N_SIGNALS,
+    POSE_FRAMES,
     SIGNALS,
     check_signals,
+    in_believed_frame,
     signals,
 )
 from multipih.monitoring.gmm import BoostingClassifier, FuzzyClassifier, GMMMonitor
@@ -22,6 +24,7 @@ from multipih.monitoring.online import MonitorReading, OnlineMonitor, OnlineMoni
 __all__ = [
     "HOLE_INVARIANT_SIGNALS",
     "N_SIGNALS",
+    "POSE_FRAMES",
     "SIGNALS",
     "STATE_NAMES",
     "BoostingClassifier",
@@ -33,6 +36,7 @@ __all__ = [
     "OnlineMonitor",
     "OnlineMonitorConfig",
     "check_signals",
+    "in_believed_frame",
     "label_state",
     "parts_in_contact",
     "signals",

@@ -26,10 +26,12 @@ def save_arrays(
 
 
 def load_arrays(
-    path: str | os.PathLike[str], fmt: str, version: int, noun: str
+    path: str | os.PathLike[str], fmt: str, version: int | tuple[int, ...], noun: str
 ) -> dict[str, np.ndarray]:
     """Every array of a file written by :func:`save_arrays` with ``fmt``; ``noun`` names the
-    kind of file in the errors ("a monitor file", "an HMM recogniser", ...)."""
+    kind of file in the errors ("a monitor file", "an HMM recogniser", ...); ``version``: the
+    version (or versions) read."""
+    versions = (version,) if isinstance(version, int) else tuple(version)
     p = Path(path)
     try:
         with open(p, "rb") as fh, np.load(fh, allow_pickle=False) as data:
@@ -40,7 +42,8 @@ def load_arrays(
         raise DataFormatError(f"{p}: damaged or not {noun} ({exc})") from None
     if str(d.get("format", np.array(""))[()]) != fmt:
         raise DataFormatError(f"{p}: not a multipih {noun.split(' ', 1)[1]}")
-    if "version" not in d or int(d["version"][()]) != version:
+    if "version" not in d or int(d["version"][()]) not in versions:
         got = int(d["version"][()]) if "version" in d else None
-        raise DataFormatError(f"{p}: unsupported version {got} (expected {version})")
+        want = " or ".join(str(v) for v in versions)
+        raise DataFormatError(f"{p}: unsupported version {got} (expected {want})")
     return d

@@ -25,10 +25,12 @@ import numpy as np
 
 from multipih.exceptions import ConfigError, DataFormatError
 from multipih.monitoring._npz import load_arrays, save_arrays
-from multipih.monitoring.features import N_SIGNALS
+from multipih.monitoring.features import N_SIGNALS, POSE_FRAMES, in_believed_frame
 
 _FORMAT = "multipih-monitoring-episode"
-_VERSION = 1
+#: version 2 adds ``theta_belief_rad``; version 1 files (without it) still load
+_VERSION = 2
+_READ_VERSIONS = (1, 2)
 
 
 @dataclass(frozen=True)
@@ -41,6 +43,9 @@ class LabelledEpisode:
         t_s: simulated time per step [s].
         stage: the strategy's stage per step (0 stage 1, 1 stage 2, 2 stage 3, 3 other).
         set_name, seed, success: the episode's set, seed and outcome.
+        theta_belief_rad: per step the grasp tilt the cell believed (θ₀, then stage 2's θ̂)
+            [rad], for the believed-frame signals (:meth:`in_frame`); None in episodes
+            recorded before it was kept (format version 1).
     """
 
     X: np.ndarray
@@ -50,6 +55,21 @@ class LabelledEpisode:
     set_name: str
     seed: int
     success: bool
+    theta_belief_rad: np.ndarray | None = None
+
+    def in_frame(self, frame: str) -> np.ndarray:
+        """The signals with the tilts in ``frame`` (:data:`~multipih.monitoring.features.
+        POSE_FRAMES`): ``"pbar"`` as recorded, ``"believed"`` from ``theta_belief_rad``."""
+        if frame == "pbar":
+            return self.X
+        if frame != "believed":
+            raise ConfigError(f"frame: expected one of {list(POSE_FRAMES)}, got {frame!r}")
+        if self.theta_belief_rad is None:
+            raise DataFormatError(
+                f"episode {self.set_name} seed {self.seed}: recorded without the believed grasp "
+                "tilt (format version 1): record it again for the believed frame"
+            )
+        return in_believed_frame(self.X, self.theta_belief_rad)
 
     def save(self, path: str | os.PathLike[str]) -> Path:
         arrays = {
@@ -61,12 +81,14 @@ class LabelledEpisode:
             "seed": np.array(self.seed),
             "success": np.array(self.success),
         }
+        if self.theta_belief_rad is not None:
+            arrays["theta_belief_rad"] = np.asarray(self.theta_belief_rad, dtype=float)
         return save_arrays(path, _FORMAT, _VERSION, arrays)
 
     @classmethod
     def load(cls, path: str | os.PathLike[str]) -> LabelledEpisode:
         p = Path(path)
-        d = load_arrays(p, _FORMAT, _VERSION, "a monitoring episode")
+        d = load_arrays(p, _FORMAT, _READ_VERSIONS, "a monitoring episode")
         try:
             ep = cls(
                 X=d["X"].astype(float),
@@ -76,11 +98,18 @@ class LabelledEpisode:
                 set_name=str(d["set_name"][()]),
                 seed=int(d["seed"][()]),
                 success=bool(d["success"][()]),
+                theta_belief_rad=(
+                    d["theta_belief_rad"].astype(float) if "theta_belief_rad" in d else None
+                ),
             )
         except KeyError as exc:
             raise DataFormatError(f"{p}: missing array {exc}") from None
         if ep.X.ndim != 2 or ep.X.shape[1] != N_SIGNALS or ep.y.shape != (ep.X.shape[0],):
             raise DataFormatError(f"{p}: X {ep.X.shape} and y {ep.y.shape} do not match")
+        if ep.theta_belief_rad is not None and ep.theta_belief_rad.shape != ep.y.shape:
+            raise DataFormatError(
+                f"{p}: theta_belief_rad {ep.theta_belief_rad.shape} and y {ep.y.shape} do not match"
+            )
         return ep
 
 

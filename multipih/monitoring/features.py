@@ -5,6 +5,14 @@ of one control step are the measured wrench in {p̄} (f_x, f_y, f_z, m_x, m_y, m
 measured pose of the part through the nominal grasp — O_p̄'s position in the nominal hole frame
 and {p̄}'s rotation vector in it (x, y, z, r_x, r_y, r_z) — in N, N·m, mm and degrees (one
 scale per kind, so that a GMM's covariances are not dominated by the units).
+
+**Two frames for the tilts** (:data:`POSE_FRAMES`). ``"pbar"``: {p̄}'s rotation, as recorded
+— {p̄} is fixed to the flange, and the pegs are turned from it about Y_p̄ by the grasp tilt θ
+(T_p = T_p̄ R_y(θ), up to the grasp's out-of-plane errors), which the cell knows only as its
+belief θ₀ ± 10°. ``"believed"``: the rotation of the *believed* peg frame T_p̄ R_y(θ_b), θ_b the
+grasp tilt the cell believes at that step — θ₀ until stage 2's estimate, θ̂ (MAE 0.2–0.5°)
+after it (:func:`in_believed_frame`, ``signals(..., theta_belief_rad=)``). The position is the
+same in both (the frames share the origin).
 """
 
 from __future__ import annotations
@@ -12,7 +20,7 @@ from __future__ import annotations
 import numpy as np
 
 from multipih.exceptions import ConfigError
-from multipih.geometry.transforms import inv_T, so3_log
+from multipih.geometry.transforms import inv_T, roty, so3_exp, so3_log
 from multipih.sim.types import Observation
 
 #: the twelve signals, in order
@@ -43,19 +51,50 @@ N_SIGNALS = len(SIGNALS)
 HOLE_INVARIANT_SIGNALS = tuple(s for s in SIGNALS if s not in ("x_mm", "y_mm", "r_z_deg"))
 
 
-def signals(obs: Observation, T_world_h: np.ndarray) -> np.ndarray:
+#: the frames the tilts r_x, r_y, r_z can be in (see the module docstring)
+POSE_FRAMES = ("pbar", "believed")
+
+
+def signals(
+    obs: Observation, T_world_h: np.ndarray, theta_belief_rad: float | None = None
+) -> np.ndarray:
     """The twelve signals of one step (see the module docstring); ``T_world_h`` is the
-    *nominal* hole frame (what the cell knows)."""
-    return signals_in(obs, inv_T(np.asarray(T_world_h, dtype=float)), np.empty(N_SIGNALS))
+    *nominal* hole frame (what the cell knows). With ``theta_belief_rad`` (θ_b [rad]) the tilts
+    are the believed peg frame's, else {p̄}'s."""
+    return signals_in(
+        obs, inv_T(np.asarray(T_world_h, dtype=float)), np.empty(N_SIGNALS), theta_belief_rad
+    )
 
 
-def signals_in(obs: Observation, T_h_world: np.ndarray, out: np.ndarray) -> np.ndarray:
+def signals_in(
+    obs: Observation,
+    T_h_world: np.ndarray,
+    out: np.ndarray,
+    theta_belief_rad: float | None = None,
+) -> np.ndarray:
     """:func:`signals` with the nominal hole frame's inverse given, written into ``out`` (the
     in-loop monitor keeps both)."""
     T = T_h_world @ obs.T_world_pbar
     out[:6] = obs.wrench_pbar
     out[6:9] = T[:3, 3] * 1e3
-    out[9:] = np.degrees(so3_log(T[:3, :3]))
+    R = T[:3, :3] if theta_belief_rad is None else T[:3, :3] @ roty(theta_belief_rad)
+    out[9:] = np.degrees(so3_log(R))
+    return out
+
+
+def in_believed_frame(X: np.ndarray, theta_belief_rad: np.ndarray) -> np.ndarray:
+    """Recorded signals (tilts in {p̄}) with the tilts of the believed peg frame T_p̄ R_y(θ_b),
+    θ_b per sample [rad] (a copy; the wrench and the position unchanged)."""
+    A = check_signals("X", X)
+    th = np.asarray(theta_belief_rad, dtype=float).reshape(-1)
+    if th.shape != (A.shape[0],) or not np.all(np.isfinite(th)):
+        raise ConfigError(
+            f"theta_belief_rad: expected {A.shape[0]} finite angles [rad], got shape {th.shape}"
+        )
+    out = A.copy()
+    for k in range(A.shape[0]):
+        R = so3_exp(np.radians(A[k, 9:12])) @ roty(float(th[k]))
+        out[k, 9:12] = np.degrees(so3_log(R))
     return out
 
 

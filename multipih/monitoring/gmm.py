@@ -41,7 +41,7 @@ from scipy.special import logsumexp
 from multipih.exceptions import ConfigError, DataFormatError
 from multipih.learning.gmm import GaussianMixtureModel, fit_gmm
 from multipih.monitoring._npz import load_arrays, save_arrays
-from multipih.monitoring.features import N_SIGNALS, SIGNALS, check_signals
+from multipih.monitoring.features import N_SIGNALS, POSE_FRAMES, SIGNALS, check_signals
 
 VARIANTS = ("per_signal", "joint")
 _FORMAT = "multipih-monitor"
@@ -164,6 +164,11 @@ class GMMMonitor(_Fitted):
         n_init: EM restarts per fit.
         signals: the names of the signals it reads (of ``SIGNALS``; the data then has all
             twelve columns); None: every column of the data it is fitted on.
+        frame: the frame of the tilts in the signals it is fitted on and fed
+            (:data:`~multipih.monitoring.features.POSE_FRAMES`): ``"pbar"`` (as recorded) or
+            ``"believed"`` (the believed peg frame; the caller converts, e.g.
+            :meth:`LabelledEpisode.in_frame`, and the in-loop monitor asks for θ_b). Kept in
+            the file, so that a monitor is fed what it learned on.
     """
 
     def __init__(
@@ -176,6 +181,7 @@ class GMMMonitor(_Fitted):
         seed: int = 0,
         n_init: int = 2,
         signals: Iterable[str] | None = None,
+        frame: str = "pbar",
     ) -> None:
         if variant not in VARIANTS:
             raise ConfigError(f"variant: expected one of {list(VARIANTS)}, got {variant!r}")
@@ -187,6 +193,9 @@ class GMMMonitor(_Fitted):
         self.reg_covar = float(reg_covar)
         self.seed = int(seed)
         self.n_init = int(n_init)
+        if frame not in POSE_FRAMES:
+            raise ConfigError(f"frame: expected one of {list(POSE_FRAMES)}, got {frame!r}")
+        self.frame = frame
         self.signals = None if signals is None else _check_signal_names(signals)
         self._cols = (
             None if self.signals is None else np.array([SIGNALS.index(s) for s in self.signals])
@@ -286,6 +295,7 @@ class GMMMonitor(_Fitted):
         }
         if self.signals is not None:
             arrays["signals"] = np.array(self.signals)
+        arrays["frame"] = np.array(self.frame)
         for i, row in enumerate(self.models_):
             for j, m in enumerate(row):
                 arrays[f"m{i}_{j}_weights"] = m.weights
@@ -298,7 +308,8 @@ class GMMMonitor(_Fitted):
         d = _load_arrays(path, "gmm")
         names = [str(s) for s in d["signals"]] if "signals" in d else None
         try:
-            mon = cls(str(d["variant"][()]), signals=names)
+            frame = str(d["frame"][()]) if "frame" in d else "pbar"
+            mon = cls(str(d["variant"][()]), signals=names, frame=frame)
         except ConfigError as exc:
             raise DataFormatError(f"{path}: {exc}") from None
         mon.states_ = d["states"].astype(np.int64)

@@ -16,12 +16,18 @@ assumes — not the shortest state the monitor can see: a state whose likelihood
 few steps still takes over (the filter delays a change by about ``log(ratio)/log-likelihood
 gap`` steps). ``dwell_s=None`` is the per-sample classifier of the paper.
 
+**The believed frame.** A monitor fitted with its tilts in the believed peg frame
+(``GMMMonitor(frame="believed")``, :mod:`multipih.monitoring.features`) needs the grasp tilt the
+cell believes at each step: :meth:`OnlineMonitor.set_grasp_tilt` (θ₀ from the start, stage 2's
+θ̂ once it has one); stepping it without one is a ConfigError.
+
 The monitor never drives the strategy unless the strategy is given it (jam detection); it only
 reads the observation.
 """
 
 from __future__ import annotations
 
+import math
 import os
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -120,6 +126,7 @@ class OnlineMonitor:
         self._alpha = np.full(n, 1.0 / n)
         self._x = np.empty(N_SIGNALS)
         self.readings = 0
+        self._theta_b: float | None = None
 
     @classmethod
     def load(
@@ -131,12 +138,34 @@ class OnlineMonitor:
         return cls(GMMMonitor.load(Path(path)), T_world_h, config)
 
     def reset(self) -> None:
+        """A new episode: the uniform prior, and no grasp tilt until one is set."""
         n = len(self.states)
         self._alpha = np.full(n, 1.0 / n)
         self.readings = 0
+        self._theta_b = None
+
+    @property
+    def needs_grasp_tilt(self) -> bool:
+        """The model reads the believed peg frame's tilts (:meth:`set_grasp_tilt`)."""
+        return self.model.frame == "believed"
+
+    def set_grasp_tilt(self, theta_rad: float) -> None:
+        """The grasp tilt the cell believes now, θ_b [rad] (θ₀, then stage 2's θ̂)."""
+        t = float(theta_rad)
+        if not math.isfinite(t):
+            raise ConfigError(f"theta_rad: expected a finite angle [rad], got {theta_rad!r}")
+        self._theta_b = t
 
     def signals(self, obs: Observation) -> np.ndarray:
-        """Seed 000's twelve signals of ``obs`` (as :func:`multipih.monitoring.signals`)."""
+        """Seed 000's twelve signals of ``obs`` (as :func:`multipih.monitoring.signals`), the
+        tilts in the model's frame."""
+        if self.needs_grasp_tilt:
+            if self._theta_b is None:
+                raise ConfigError(
+                    "grasp tilt: this monitor reads the believed peg frame; call "
+                    "set_grasp_tilt(θ_b) first (θ₀, then stage 2's θ̂)"
+                )
+            return signals_in(obs, self._T_h_world, self._x, self._theta_b)
         return signals_in(obs, self._T_h_world, self._x)
 
     def update(self, obs: Observation) -> MonitorReading:
