@@ -222,6 +222,25 @@ def test_labelled_episode_round_trip_and_damage(tmp_path: Path) -> None:
     assert not np.allclose(back2.in_frame("believed")[:, 10], back2.X[:, 10])
     with pytest.raises(ConfigError, match="frame"):
         back2.in_frame("tool")
+    # a version 1 file (written before θ_b was kept) still loads, without it; version 3 does not
+    from multipih.monitoring._npz import save_arrays
+
+    arrays = {
+        "X": ep.X.astype(np.float32),
+        "y": ep.y.astype(np.int8),
+        "t_s": ep.t_s,
+        "stage": ep.stage.astype(np.int8),
+        "set_name": np.array("Q1"),
+        "seed": np.array(7),
+        "success": np.array(True),
+    }
+    v1 = LabelledEpisode.load(
+        save_arrays(tmp_path / "v1.npz", "multipih-monitoring-episode", 1, arrays)
+    )
+    assert v1.theta_belief_rad is None and v1.X.shape == ep.X.shape
+    save_arrays(tmp_path / "v3.npz", "multipih-monitoring-episode", 3, arrays)
+    with pytest.raises(DataFormatError, match=r"unsupported version 3 \(expected 1 or 2\)"):
+        LabelledEpisode.load(tmp_path / "v3.npz")
 
 
 @pytest.mark.parametrize("variant", ["joint", "per_signal"])
