@@ -679,6 +679,13 @@ class ThreeStageStrategy(Controller):
             )
         )
 
+    def _switch_press(self, obs: Observation, v_lin: float, now: AdmittanceController) -> None:
+        """The press again with another speed limit, from ``now``'s velocity (bumpless)."""
+        press = self._press_controller(v_lin)
+        press.reset(obs)
+        press.set_velocity(now.v)
+        self._press = press
+
     def _set_hole_frame(self, T_world_hhat: np.ndarray) -> None:
         """The hole frame stages 2 and 3 work in (the CAD frame until a yaw is measured)."""
         self._T_world_hhat = T_world_hhat.copy()
@@ -735,17 +742,13 @@ class ThreeStageStrategy(Controller):
             if self._press is None:
                 self._press = self._press_controller(c.probe_approach_vel_m_s)
                 self._press.reset(obs)
-                self._press_slow = False
             if (
                 self.substate == "settle"
                 and not self._press_slow
                 and self._height_m(obs) - self._h_declared_m <= c.probe_slow_zone_m
             ):
                 # the last stretch to the constrained state: slowly (see probe_contact_vel_m_s)
-                slow = self._press_controller(c.probe_contact_vel_m_s)
-                slow.reset(obs)
-                slow.set_velocity(self._press.v)
-                self._press = slow
+                self._switch_press(obs, c.probe_contact_vel_m_s, self._press)
                 self._press_slow = True
             v = self._press.velocity(obs.wrench_pbar)
             v[3:] = 0.0  # rotations held, except the rock
@@ -753,10 +756,7 @@ class ThreeStageStrategy(Controller):
             if self.substate == "settle" and not in_contact:
                 self._t_settle = t  # the settling time counts from contact
             if self.substate == "settle" and t - self._t_settle >= c.probe_settle_s:
-                rock = self._press_controller(c.probe_rock_vel_m_s)
-                rock.reset(obs)
-                rock.v = self._press.v.copy()
-                self._press = rock
+                self._switch_press(obs, c.probe_rock_vel_m_s, self._press)
                 self.substate = "rock"
                 self._t_rock = t
             if self.substate == "rock":

@@ -333,11 +333,11 @@ def _counts(y: np.ndarray) -> dict[str, int]:
 def evaluate_online(
     model: GMMMonitor, episodes: list[LabelledEpisode], dt_s: float
 ) -> dict[str, Any]:
-    # (the signals in the model's frame: recorded, or the believed frame from each step's θ_b)
     """The monitor as it runs in the loop (:class:`~multipih.monitoring.online.OnlineMonitor`),
     over every recorded step of whole episodes, per-sample (``raw``) and with the forward filter
     (``filtered``, the default ``dwell_s``): the fraction of steps whose state is the true one,
-    overall, per true state and per strategy stage."""
+    overall, per true state and per strategy stage. The signals are in the model's frame (as
+    recorded, or the believed frame from each step's θ_b)."""
     from multipih.monitoring.online import OnlineMonitor, OnlineMonitorConfig
 
     out: dict[str, Any] = {"dt_s": dt_s, "steps": int(sum(e.y.shape[0] for e in episodes))}
@@ -393,6 +393,7 @@ def evaluate_set(
     s_tr = s_tr[per_state_sample(y_all[s_tr], train_per_state, seed)]
     s_te = s_te[per_state_sample(y_all[s_te], test_per_state, seed + 1)]
     recorded_theta = all(e.theta_belief_rad is not None for e in episodes)
+    in_loop = next(m for m in IN_LOOP_ORDER if recorded_theta or FRAMES.get(m) != "believed")
     frames: dict[str, dict[str, np.ndarray]] = {}
 
     def arrays(frame: str) -> dict[str, np.ndarray]:
@@ -447,7 +448,7 @@ def evaluate_set(
         if m in ONLINE_SCORED:
             online = evaluate_online(model, [episodes[i] for i in te_idx], 0.002 * every)
             out.setdefault("online_by_method", {})[m] = online
-            if m == next(k for k in IN_LOOP_ORDER if k in out["methods"]):
+            if m == in_loop:
                 out["online"] = {**online, "monitor": m}
                 if save_monitor is not None:
                     model.save(save_monitor)
@@ -761,7 +762,7 @@ def run(args: argparse.Namespace) -> int:
         )
         in_loop = summary[s]["online"]["monitor"]
         conf = np.asarray(summary[s]["methods"][in_loop]["confusion"])
-        frame = "tilts in the believed peg frame" if in_loop == "gmm_joint_believed" else "{p̄}"
+        frame = "tilts in the believed peg frame" if FRAMES.get(in_loop) == "believed" else "{p̄}"
         _confusion_png(
             out / f"confusion_{s}.png",
             conf,

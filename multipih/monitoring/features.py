@@ -77,9 +77,14 @@ def signals_in(
     T = T_h_world @ obs.T_world_pbar
     out[:6] = obs.wrench_pbar
     out[6:9] = T[:3, 3] * 1e3
-    R = T[:3, :3] if theta_belief_rad is None else T[:3, :3] @ roty(theta_belief_rad)
-    out[9:] = np.degrees(so3_log(R))
+    out[9:] = _tilts_deg(T[:3, :3], theta_belief_rad)
     return out
+
+
+def _tilts_deg(R_h_pbar: np.ndarray, theta_belief_rad: float | None) -> np.ndarray:
+    """r_x, r_y, r_z [deg] of {p̄} (``None``) or of the believed peg frame {p̄} R_y(θ_b)."""
+    R = R_h_pbar if theta_belief_rad is None else R_h_pbar @ roty(theta_belief_rad)
+    return np.degrees(so3_log(R))
 
 
 def in_believed_frame(X: np.ndarray, theta_belief_rad: np.ndarray) -> np.ndarray:
@@ -93,8 +98,7 @@ def in_believed_frame(X: np.ndarray, theta_belief_rad: np.ndarray) -> np.ndarray
         )
     out = A.copy()
     for k in range(A.shape[0]):
-        R = so3_exp(np.radians(A[k, 9:12])) @ roty(float(th[k]))
-        out[k, 9:12] = np.degrees(so3_log(R))
+        out[k, 9:12] = _tilts_deg(so3_exp(np.radians(A[k, 9:12])), float(th[k]))
     return out
 
 

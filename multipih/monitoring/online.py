@@ -159,14 +159,14 @@ class OnlineMonitor:
     def signals(self, obs: Observation) -> np.ndarray:
         """Seed 000's twelve signals of ``obs`` (as :func:`multipih.monitoring.signals`), the
         tilts in the model's frame."""
-        if self.needs_grasp_tilt:
-            if self._theta_b is None:
-                raise ConfigError(
-                    "grasp tilt: this monitor reads the believed peg frame; call "
-                    "set_grasp_tilt(θ_b) first (θ₀, then stage 2's θ̂)"
-                )
-            return signals_in(obs, self._T_h_world, self._x, self._theta_b)
-        return signals_in(obs, self._T_h_world, self._x)
+        if not self.needs_grasp_tilt:
+            return signals_in(obs, self._T_h_world, self._x)
+        if self._theta_b is None:
+            raise ConfigError(
+                "grasp tilt: this monitor reads the believed peg frame; call "
+                "set_grasp_tilt(θ_b) first (θ₀, then stage 2's θ̂)"
+            )
+        return signals_in(obs, self._T_h_world, self._x, self._theta_b)
 
     def update(self, obs: Observation) -> MonitorReading:
         """Read one observation; the state after it."""
